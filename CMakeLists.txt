@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(volshadow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(VOLSHADOW_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(VOLSHADOW_CLANG_TIDY "Run clang-tidy on every C++ file while building" OFF)
+
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SPIRV-Tools REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(glm REQUIRED)
+find_package(GTest REQUIRED)
+
+# OpenImageIO's exported target names OpenCV's include folder, which Debian does not
+# install unless libopencv-dev is present; configure fails on a missing folder.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_oiio_includes)
+  list(FILTER _oiio_includes EXCLUDE REGEX "opencv")
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+endif()
+
+# Warning flags live in one interface target so every project target gets the same set.
+add_library(volshadow_warnings INTERFACE)
+target_compile_options(volshadow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(VOLSHADOW_WERROR)
+  target_compile_options(volshadow_warnings INTERFACE -Werror)
+endif()
+if(VOLSHADOW_CLANG_TIDY)
+  find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
+  set(VOLSHADOW_TIDY_COMMAND ${CLANG_TIDY_EXE} --quiet)
+endif()
+
+include(cmake/Shaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,217 @@
+#pragma once
+// The frame graph: setup -> compile -> execute.
+//
+// Setup: passes declare, on a PassBuilder, every image they read and write with the Vulkan
+// stage, access and layout of that use. Handles are versioned: a write returns the next
+// version, so data flow is visible in the calling code, and a pass may even name a version
+// that a pass added later produces (the order of addPass does not have to be the run order).
+//
+// Compile: checks the declarations (every read has a writer, one writer per version, no
+// cycle, the DX9 profile for fragment-form passes), culls passes that contribute to no
+// output, orders the rest, gives transient images a lifetime and a physical slot, and plans
+// the synchronization2 barriers and layout transitions between passes.
+//
+// Execute: hands the plan to a Backend (Vulkan in engine/vk, a recording one in tests).
+// Nothing in this header needs a Vulkan device.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan_core.h>
+
+namespace vs::fg {
+
+/// How a pass runs. Both forms of one logical pass declare the same outputs with the same
+/// formats; only the declared usage differs. Fragment-form passes obey the DX9 profile.
+enum class PassForm { Fragment, Compute };
+
+const char* toString(PassForm form);
+
+struct ImageDesc {
+    uint32_t width = 1;
+    uint32_t height = 1;
+    VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    uint32_t mipLevels = 1;
+    uint32_t layers = 1;  ///< 6 with `cube` for a cube map
+    bool cube = false;
+
+    bool operator==(const ImageDesc&) const = default;
+};
+
+/// One use of an image by a pass: the pipeline stages that touch it, how, and in which layout.
+struct Access {
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    const char* name = "none";  ///< short label used in dumps, e.g. "sampled-fragment"
+
+    bool writes() const;
+    bool operator==(const Access& other) const {
+        return stage == other.stage && access == other.access && layout == other.layout;
+    }
+};
+
+/// The accesses passes normally need. Any other Access works too.
+namespace access {
+extern const Access kNone;             ///< nothing yet (an image whose content is undefined)
+extern const Access kSampledFragment;  ///< textureLod in a fragment shader
+extern const Access kSampledVertex;    ///< textureLod in a vertex shader
+extern const Access kSampledCompute;   ///< texture sampling in a compute shader
+extern const Access kColorAttachment;  ///< render target of a fragment pass
+extern const Access kDepthAttachment;  ///< depth test and write of a raster pass
+extern const Access kStorageWriteCompute;
+extern const Access kStorageReadCompute;
+extern const Access kTransferSrc;
+extern const Access kTransferDst;
+}  // namespace access
+
+/// A versioned reference to an image of the graph. Version 0 is the image as created or
+/// imported; each write produces the next version.
+struct ImageHandle {
+    static constexpr uint32_t kInvalid = ~0u;
+    uint32_t id = kInvalid;
+    uint32_t version = 0;
+
+    bool valid() const { return id != kInvalid; }
+    /// The version that the next write of this one produces.
+    ImageHandle next() const { return {id, version + 1}; }
+    bool operator==(const ImageHandle&) const = default;
+};
+
+enum class LoadOp { DontCare, Clear, Load };
+
+/// What a fragment-form pass renders into; the graph begins and ends dynamic rendering.
+struct Attachment {
+    ImageHandle image;  ///< the version written
+    uint32_t slot = 0;  ///< colour location, ignored for depth
+    LoadOp load = LoadOp::DontCare;
+    VkClearValue clear{};
+    bool depth = false;
+};
+
+/// The Vulkan objects behind one image, as the backend provides them.
+struct PhysicalImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;  ///< whole image (all levels and layers)
+    ImageDesc desc;
+};
+
+class PassBuilder;
+class FrameGraph;
+
+/// What a pass's execute callback gets: its command buffer and its images.
+class PassContext {
+public:
+    virtual ~PassContext() = default;
+    virtual VkCommandBuffer commandBuffer() const = 0;
+    /// The physical image behind any version of an image this pass declared.
+    virtual const PhysicalImage& image(ImageHandle handle) const = 0;
+};
+
+using ExecuteFn = std::function<void(PassContext&)>;
+
+/// Declarations of one pass, made inside its setup callback.
+class PassBuilder {
+public:
+    /// A transient image, allocated by the graph for the frame. Returns version 0.
+    ImageHandle create(const std::string& name, const ImageDesc& desc);
+    /// The pass reads `handle` (that exact version) with `use`.
+    void read(ImageHandle handle, const Access& use);
+    /// The pass writes `handle`, producing handle.next(). `exit` is the state the pass
+    /// leaves the image in when it changes it itself (a mip chain built level by level);
+    /// by default it is `use`.
+    [[nodiscard]] ImageHandle write(ImageHandle handle, const Access& use,
+                                    std::optional<Access> exit = std::nullopt);
+    /// A colour attachment of a fragment pass (render target `slot`).
+    [[nodiscard]] ImageHandle writeColor(ImageHandle handle, uint32_t slot,
+                                         LoadOp load = LoadOp::DontCare,
+                                         VkClearColorValue clear = {});
+    /// The depth attachment of a raster pass.
+    [[nodiscard]] ImageHandle writeDepth(ImageHandle handle, LoadOp load = LoadOp::Clear,
+                                         float clearDepth = 1.0f);
+    /// Keeps the pass even if nothing reads what it writes (it has an effect elsewhere).
+    void sideEffect();
+
+private:
+    friend class FrameGraph;
+    PassBuilder(FrameGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
+    FrameGraph& graph_;
+    uint32_t pass_;
+};
+
+/// One image memory barrier of the plan, before the pass it belongs to.
+struct ImageBarrier {
+    uint32_t resource = 0;  ///< ImageHandle::id
+    Access src;
+    Access dst;
+};
+
+/// The execution side. The Vulkan one lives in engine/vk; tests use a recording one.
+class Backend {
+public:
+    virtual ~Backend() = default;
+    /// A physical image for transient slot `slot` (the same slot may serve several
+    /// resources whose lifetimes do not overlap). `usage` is the union of declared uses.
+    virtual PhysicalImage transient(uint32_t slot, const ImageDesc& desc,
+                                    VkImageUsageFlags usage) = 0;
+    virtual VkCommandBuffer commandBuffer() = 0;
+    virtual void barriers(std::span<const ImageBarrier> barriers,
+                          std::span<const PhysicalImage* const> images) = 0;
+    virtual void beginPass(const std::string& name, PassForm form) = 0;
+    virtual void beginRendering(std::span<const Attachment> attachments,
+                                std::span<const PhysicalImage* const> images) = 0;
+    virtual void endRendering() = 0;
+    virtual void endPass(const std::string& name) = 0;
+};
+
+class FrameGraph {
+public:
+    FrameGraph();
+    ~FrameGraph();
+    FrameGraph(const FrameGraph&) = delete;
+    FrameGraph& operator=(const FrameGraph&) = delete;
+
+    /// An image that lives outside the graph. `initial` is its state before the frame,
+    /// `final` the state the graph must leave it in. Imported images are outputs: the
+    /// passes that write them are kept.
+    ImageHandle importImage(const std::string& name, const PhysicalImage& image,
+                            const Access& initial, const Access& final);
+
+    /// Adds a pass. `setup` runs now and declares reads and writes; it returns the
+    /// callback that records the pass's commands at execute time.
+    void addPass(const std::string& name, PassForm form,
+                 const std::function<ExecuteFn(PassBuilder&)>& setup);
+
+    /// Keeps the writers of `handle` alive (for example an image read back after the frame).
+    void markOutput(ImageHandle handle);
+
+    /// Validates, culls, orders and plans. Throws vs::Error naming the pass and resource.
+    void compile();
+
+    /// Records the compiled plan through `backend`. compile() must have run.
+    void execute(Backend& backend);
+
+    /// The compiled plan: passes that run in order with their barriers, culled passes and
+    /// why, transients with their lifetimes and slots.
+    std::string dumpText() const;
+    /// The same as Graphviz DOT.
+    std::string dumpDot() const;
+
+    /// Names of the passes that run, in order (after compile()).
+    std::vector<std::string> orderedPasses() const;
+    /// Names of the culled passes (after compile()).
+    std::vector<std::string> culledPasses() const;
+
+    struct Impl;
+
+private:
+    friend class PassBuilder;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vs::fg

@@ -1,0 +1,48 @@
+include(GoogleTest)
+
+# Shaders that only tests use: deliberate DX9-profile violations for the checker's
+# negative tests, and small passes that exercise the graph.
+file(GLOB_RECURSE test_shader_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl")
+volshadow_add_shader_library(volshadow_test_shaders
+  ROOT "${CMAKE_CURRENT_SOURCE_DIR}/shaders" REGISTRY testShaders SOURCES ${test_shader_sources})
+
+set(test_support_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# CPU-only tests: no Vulkan device is created.
+file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(volshadow_unit_tests ${unit_sources})
+target_link_libraries(volshadow_unit_tests PRIVATE
+  volshadow_engine volshadow_test_shaders volshadow_shaders GTest::gtest_main volshadow_warnings)
+target_include_directories(volshadow_unit_tests PRIVATE "${test_support_dir}")
+target_compile_definitions(volshadow_unit_tests PRIVATE
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(volshadow_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# GPU tests: lavapipe, validation layer with synchronization validation, every message fatal.
+set(lavapipe_icd "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
+set(gpu_env
+  "VK_DRIVER_FILES=${lavapipe_icd}"
+  "VK_ICD_FILENAMES=${lavapipe_icd}"
+  "VOLSHADOW_VALIDATE=1"
+  "LVP_POISON_MEMORY=1")
+file(GLOB gpu_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp")
+add_executable(volshadow_gpu_tests ${gpu_sources})
+target_link_libraries(volshadow_gpu_tests PRIVATE
+  volshadow_engine volshadow_test_shaders volshadow_shaders GTest::gtest volshadow_warnings)
+target_include_directories(volshadow_gpu_tests PRIVATE "${test_support_dir}")
+target_compile_definitions(volshadow_gpu_tests PRIVATE
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(volshadow_gpu_tests
+  PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300
+  DISCOVERY_TIMEOUT 60)
+
+# The harness itself must fail a run that produced a validation message: this test makes one
+# on purpose and is expected to fail.
+add_test(NAME gpu.validation_message_fails_the_run
+  COMMAND volshadow_gpu_tests --gtest_also_run_disabled_tests
+          --gtest_filter=ValidationHarness.DISABLED_DeliberateErrorFailsTheTest)
+set_tests_properties(gpu.validation_message_fails_the_run PROPERTIES
+  WILL_FAIL TRUE LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
+
+
