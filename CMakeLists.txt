@@ -31,7 +31,10 @@ endif()
 
 # Warning flags live in one interface target so every project target gets the same set.
 add_library(volshadow_warnings INTERFACE)
-target_compile_options(volshadow_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# Vulkan structs are written `VkFoo info{VK_STRUCTURE_TYPE_FOO};` with the rest zeroed on
+# purpose, which -Wmissing-field-initializers would flag on every line.
+target_compile_options(volshadow_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 if(VOLSHADOW_WERROR)
   target_compile_options(volshadow_warnings INTERFACE -Werror)
 endif()

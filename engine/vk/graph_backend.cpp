@@ -1,0 +1,118 @@
+#include "vk/graph_backend.hpp"
+
+#include "core/error.hpp"
+#include "vk/context.hpp"
+
+namespace vs::vk {
+
+Image& TransientPool::get(uint32_t slot, const fg::ImageDesc& desc, VkImageUsageFlags usage) {
+    std::unique_ptr<Image>& image = images_[slot];
+    if (!image || !(image->desc() == desc) || (image->usage() & usage) != usage) {
+        image = std::make_unique<Image>(context_, desc, usage);
+    }
+    return *image;
+}
+
+fg::PhysicalImage GraphBackend::transient(uint32_t slot, const fg::ImageDesc& desc,
+                                          VkImageUsageFlags usage) {
+    return pool_.get(slot, desc, usage).physical();
+}
+
+void GraphBackend::barriers(std::span<const fg::ImageBarrier> barriers,
+                            std::span<const fg::PhysicalImage* const> images) {
+    if (barriers.empty()) {
+        return;
+    }
+    std::vector<VkImageMemoryBarrier2> list;
+    list.reserve(barriers.size());
+    for (size_t i = 0; i < barriers.size(); ++i) {
+        const fg::ImageBarrier& b = barriers[i];
+        VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = b.src.stage;
+        barrier.srcAccessMask = b.src.access;
+        barrier.dstStageMask = b.dst.stage;
+        barrier.dstAccessMask = b.dst.access;
+        barrier.oldLayout = b.src.layout;
+        barrier.newLayout = b.dst.layout;
+        barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        barrier.image = images[i]->image;
+        barrier.subresourceRange = {aspectOf(images[i]->desc.format), 0, VK_REMAINING_MIP_LEVELS,
+                                    0, VK_REMAINING_ARRAY_LAYERS};
+        list.push_back(barrier);
+    }
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = static_cast<uint32_t>(list.size());
+    dependency.pImageMemoryBarriers = list.data();
+    vkCmdPipelineBarrier2(cmd_, &dependency);
+}
+
+void GraphBackend::beginPass(const std::string& name, fg::PassForm form) {
+    if (timer_ != nullptr) {
+        timer_->begin(cmd_, name, form == fg::PassForm::Compute);
+    }
+}
+
+void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
+                                  std::span<const fg::PhysicalImage* const> images) {
+    std::vector<VkRenderingAttachmentInfo> colors;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    bool hasDepth = false;
+    VkExtent2D extent{0, 0};
+    for (size_t i = 0; i < attachments.size(); ++i) {
+        const fg::Attachment& a = attachments[i];
+        VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        info.imageView = images[i]->view;
+        info.imageLayout = a.depth ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL
+                                   : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        info.loadOp = a.load == fg::LoadOp::Clear  ? VK_ATTACHMENT_LOAD_OP_CLEAR
+                      : a.load == fg::LoadOp::Load ? VK_ATTACHMENT_LOAD_OP_LOAD
+                                                   : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        info.clearValue = a.clear;
+        extent = {images[i]->desc.width, images[i]->desc.height};
+        if (a.depth) {
+            depth = info;
+            hasDepth = true;
+        } else {
+            if (colors.size() <= a.slot) {
+                colors.resize(a.slot + 1, VkRenderingAttachmentInfo{
+                                              VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
+            }
+            colors[a.slot] = info;
+        }
+    }
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+    rendering.pColorAttachments = colors.data();
+    rendering.pDepthAttachment = hasDepth ? &depth : nullptr;
+    vkCmdBeginRendering(cmd_, &rendering);
+
+    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width),
+                              static_cast<float>(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd_, 0, 1, &viewport);
+    vkCmdSetScissor(cmd_, 0, 1, &scissor);
+}
+
+void GraphBackend::endRendering() { vkCmdEndRendering(cmd_); }
+
+void GraphBackend::endPass(const std::string& /*name*/) {
+    if (timer_ != nullptr) {
+        timer_->end(cmd_);
+    }
+}
+
+std::vector<PassTime> runGraph(Context& context, fg::FrameGraph& graph, TransientPool& pool) {
+    GpuTimer timer(context);
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        timer.reset(cmd);
+        GraphBackend backend(cmd, pool, &timer);
+        graph.execute(backend);
+    });
+    return timer.results();
+}
+
+}  // namespace vs::vk

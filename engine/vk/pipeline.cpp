@@ -1,0 +1,242 @@
+#include "vk/pipeline.hpp"
+
+#include <array>
+#include <optional>
+
+#include "core/error.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/shader_library.hpp"
+
+namespace vs::vk {
+
+DescriptorWrites& DescriptorWrites::sampled(uint32_t binding, VkImageView view, VkSampler sampler) {
+    images_.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes_.push_back(write);
+    sources_.emplace_back(images_.size() - 1, true);
+    return *this;
+}
+
+DescriptorWrites& DescriptorWrites::storageImage(uint32_t binding, VkImageView view) {
+    images_.push_back({VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL});
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    writes_.push_back(write);
+    sources_.emplace_back(images_.size() - 1, true);
+    return *this;
+}
+
+DescriptorWrites& DescriptorWrites::uniformBuffer(uint32_t binding, VkBuffer buffer,
+                                                  VkDeviceSize offset, VkDeviceSize range) {
+    buffers_.push_back({buffer, offset, range});
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes_.push_back(write);
+    sources_.emplace_back(buffers_.size() - 1, false);
+    return *this;
+}
+
+const std::vector<VkWriteDescriptorSet>& DescriptorWrites::writes() {
+    // The info vectors may have moved while writes were added; point at them only now.
+    for (size_t i = 0; i < writes_.size(); ++i) {
+        const auto [index, isImage] = sources_[i];
+        writes_[i].pImageInfo = isImage ? &images_[index] : nullptr;
+        writes_[i].pBufferInfo = isImage ? nullptr : &buffers_[index];
+    }
+    return writes_;
+}
+
+namespace {
+
+class ShaderModule {
+public:
+    ShaderModule(VkDevice device, const std::string& name) : device_(device) {
+        const ShaderBinary& binary = engineShader(name);
+        VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        info.codeSize = binary.code.size_bytes();
+        info.pCode = binary.code.data();
+        VK_CHECK(vkCreateShaderModule(device_, &info, nullptr, &module_));
+    }
+    ~ShaderModule() { vkDestroyShaderModule(device_, module_, nullptr); }
+    ShaderModule(const ShaderModule&) = delete;
+    ShaderModule& operator=(const ShaderModule&) = delete;
+    VkShaderModule handle() const { return module_; }
+
+private:
+    VkDevice device_;
+    VkShaderModule module_ = VK_NULL_HANDLE;
+};
+
+VkPipelineShaderStageCreateInfo stageInfo(VkShaderStageFlagBits stage, VkShaderModule module) {
+    VkPipelineShaderStageCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage = stage;
+    info.module = module;
+    info.pName = "main";
+    return info;
+}
+
+}  // namespace
+
+void Pipeline::createLayout(const std::vector<Binding>& bindings, uint32_t pushBytes,
+                            VkShaderStageFlags pushStages) {
+    std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
+    for (const Binding& binding : bindings) {
+        VkDescriptorSetLayoutBinding b{};
+        b.binding = binding.binding;
+        b.descriptorType = binding.type;
+        b.descriptorCount = 1;
+        b.stageFlags = binding.stages;
+        layoutBindings.push_back(b);
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    setInfo.bindingCount = static_cast<uint32_t>(layoutBindings.size());
+    setInfo.pBindings = layoutBindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(context_.device(), &setInfo, nullptr, &setLayout_));
+
+    pushStages_ = pushStages;
+    VkPushConstantRange range{pushStages, 0, pushBytes};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    layoutInfo.pushConstantRangeCount = pushBytes > 0 ? 1 : 0;
+    layoutInfo.pPushConstantRanges = &range;
+    VK_CHECK(vkCreatePipelineLayout(context_.device(), &layoutInfo, nullptr, &layout_));
+}
+
+Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
+    : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_GRAPHICS) {
+    if (desc.fragmentShader.empty() && desc.depthFormat == VK_FORMAT_UNDEFINED) {
+        fail("graphics pipeline '{}': no fragment shader and no depth output", desc.vertexShader);
+    }
+    createLayout(desc.bindings, desc.pushConstantBytes,
+                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+
+    const ShaderModule vertex(context.device(), desc.vertexShader);
+    std::vector<VkPipelineShaderStageCreateInfo> stages{
+        stageInfo(VK_SHADER_STAGE_VERTEX_BIT, vertex.handle())};
+    std::optional<ShaderModule> fragment;
+    if (!desc.fragmentShader.empty()) {
+        fragment.emplace(context.device(), desc.fragmentShader);
+        stages.push_back(stageInfo(VK_SHADER_STAGE_FRAGMENT_BIT, fragment->handle()));
+    }
+
+    VkVertexInputBindingDescription vertexBinding{0, desc.vertexInput.stride,
+                                                  VK_VERTEX_INPUT_RATE_VERTEX};
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    if (desc.vertexInput.stride > 0) {
+        vertexInput.vertexBindingDescriptionCount = 1;
+        vertexInput.pVertexBindingDescriptions = &vertexBinding;
+        vertexInput.vertexAttributeDescriptionCount =
+            static_cast<uint32_t>(desc.vertexInput.attributes.size());
+        vertexInput.pVertexAttributeDescriptions = desc.vertexInput.attributes.data();
+    }
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = desc.cull;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{
+        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
+    depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size());
+    for (VkPipelineColorBlendAttachmentState& blend : blends) {
+        blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                               VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    }
+    VkPipelineColorBlendStateCreateInfo blend{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = static_cast<uint32_t>(blends.size());
+    blend.pAttachments = blends.data();
+    const std::array<VkDynamicState, 2> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT,
+                                                      VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = static_cast<uint32_t>(dynamicStates.size());
+    dynamic.pDynamicStates = dynamicStates.data();
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = static_cast<uint32_t>(desc.colorFormats.size());
+    rendering.pColorAttachmentFormats = desc.colorFormats.data();
+    rendering.depthAttachmentFormat = desc.depthFormat;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.pNext = &rendering;
+    info.stageCount = static_cast<uint32_t>(stages.size());
+    info.pStages = stages.data();
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = layout_;
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr,
+                                       &pipeline_));
+}
+
+Pipeline::Pipeline(Context& context, const ComputePipelineDesc& desc)
+    : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_COMPUTE) {
+    createLayout(desc.bindings, desc.pushConstantBytes, VK_SHADER_STAGE_COMPUTE_BIT);
+    const ShaderModule module(context.device(), desc.shader);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module.handle());
+    info.layout = layout_;
+    VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr,
+                                      &pipeline_));
+}
+
+Pipeline::~Pipeline() {
+    vkDestroyPipeline(context_.device(), pipeline_, nullptr);
+    vkDestroyPipelineLayout(context_.device(), layout_, nullptr);
+    vkDestroyDescriptorSetLayout(context_.device(), setLayout_, nullptr);
+}
+
+void Pipeline::bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bindPoint_, pipeline_); }
+
+void Pipeline::push(VkCommandBuffer cmd, DescriptorWrites& writes) const {
+    const std::vector<VkWriteDescriptorSet>& list = writes.writes();
+    context_.cmdPushDescriptorSet(cmd, bindPoint_, layout_, 0, static_cast<uint32_t>(list.size()),
+                                  list.data());
+}
+
+void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t bytes) const {
+    vkCmdPushConstants(cmd, layout_, pushStages_, 0, bytes, data);
+}
+
+Sampler::Sampler(Context& context, bool linear) : device_(context.device()) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+    info.minFilter = info.magFilter;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.maxLod = VK_LOD_CLAMP_NONE;
+    VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_));
+}
+
+Sampler::~Sampler() { vkDestroySampler(device_, sampler_, nullptr); }
+
+}  // namespace vs::vk
