@@ -92,6 +92,8 @@ struct Attachment {
     LoadOp load = LoadOp::DontCare;
     VkClearValue clear{};
     bool depth = false;
+    uint32_t level = 0;  ///< mip level rendered into
+    uint32_t layer = 0;  ///< array layer (cube face) rendered into
 };
 
 /// The Vulkan objects behind one image, as the backend provides them.
@@ -99,6 +101,12 @@ struct PhysicalImage {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;  ///< whole image (all levels and layers)
     ImageDesc desc;
+    /// 2D views of single subresources, index level * layers + layer (for rendering into a
+    /// mip level or a cube face); empty when the image has one level and one layer.
+    std::vector<VkImageView> subresourceViews;
+    VkImageView subresourceView(uint32_t level, uint32_t layer) const {
+        return subresourceViews.empty() ? view : subresourceViews[level * desc.layers + layer];
+    }
 };
 
 class PassBuilder;
@@ -127,10 +135,12 @@ public:
     /// by default it is `use`.
     [[nodiscard]] ImageHandle write(ImageHandle handle, const Access& use,
                                     std::optional<Access> exit = std::nullopt);
-    /// A colour attachment of a fragment pass (render target `slot`).
+    /// A colour attachment of a fragment pass (render target `slot`), rendering into mip
+    /// `level` and array `layer` (a cube face) of the image.
     [[nodiscard]] ImageHandle writeColor(ImageHandle handle, uint32_t slot,
                                          LoadOp load = LoadOp::DontCare,
-                                         VkClearColorValue clear = {});
+                                         VkClearColorValue clear = {}, uint32_t level = 0,
+                                         uint32_t layer = 0);
     /// The depth attachment of a raster pass.
     [[nodiscard]] ImageHandle writeDepth(ImageHandle handle, LoadOp load = LoadOp::Clear,
                                          float clearDepth = 1.0f);
@@ -177,7 +187,8 @@ public:
     FrameGraph& operator=(const FrameGraph&) = delete;
 
     /// An image that lives outside the graph. `initial` is its state before the frame,
-    /// `final` the state the graph must leave it in. Imported images are outputs: the
+    /// `final` the state the graph must leave it in (a `final` in layout UNDEFINED, such as
+    /// access::kNone, asks for no final transition). Imported images are outputs: the
     /// passes that write them are kept.
     ImageHandle importImage(const std::string& name, const PhysicalImage& image,
                             const Access& initial, const Access& final);
@@ -206,6 +217,21 @@ public:
     std::vector<std::string> orderedPasses() const;
     /// Names of the culled passes (after compile()).
     std::vector<std::string> culledPasses() const;
+
+    /// Whether a compile() succeeded since the last change to the declarations.
+    bool isCompiled() const;
+    /// The barriers recorded before pass `pass` runs (after compile()); throws vs::Error when
+    /// no running pass has that name.
+    const std::vector<ImageBarrier>& barriersBefore(const std::string& pass) const;
+    /// The barriers after the last pass that leave imported images in their final state.
+    const std::vector<ImageBarrier>& finalBarriers() const;
+    /// Why pass `pass` was culled (after compile()); empty when it runs.
+    std::string cullReason(const std::string& pass) const;
+    /// The transient slot of image `image` (after compile()); nullopt for imported images and
+    /// transients that no running pass uses.
+    std::optional<uint32_t> transientSlot(ImageHandle image) const;
+    /// The name `id` (an ImageHandle::id, e.g. ImageBarrier::resource) was created with.
+    const std::string& imageName(uint32_t id) const;
 
     struct Impl;
 
