@@ -8,12 +8,18 @@ volshadow_add_shader_library(volshadow_test_shaders
   ROOT "${CMAKE_CURRENT_SOURCE_DIR}/shaders" REGISTRY testShaders SOURCES ${test_shader_sources})
 
 set(test_support_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+# Helpers shared by the unit and GPU tests (scenes built in code, comparisons).
+file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+add_library(volshadow_test_support STATIC ${support_sources})
+target_include_directories(volshadow_test_support PUBLIC "${test_support_dir}")
+target_link_libraries(volshadow_test_support PUBLIC volshadow_engine PRIVATE volshadow_warnings)
 
 # CPU-only tests: no Vulkan device is created.
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(volshadow_unit_tests ${unit_sources})
 target_link_libraries(volshadow_unit_tests PRIVATE
-  volshadow_engine volshadow_test_shaders volshadow_shaders GTest::gtest_main volshadow_warnings)
+  volshadow_engine volshadow_test_support volshadow_test_shaders volshadow_shaders GTest::gtest_main
+  volshadow_warnings)
 target_include_directories(volshadow_unit_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_unit_tests PRIVATE
   VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -27,14 +33,29 @@ set(gpu_env
   "VOLSHADOW_VALIDATE=1"
   "LVP_POISON_MEMORY=1")
 file(GLOB gpu_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp")
-add_executable(volshadow_gpu_tests ${gpu_sources})
+list(FILTER gpu_sources EXCLUDE REGEX "gpu_main\\.cpp$")
+add_executable(volshadow_gpu_tests ${gpu_sources} "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
 target_link_libraries(volshadow_gpu_tests PRIVATE
-  volshadow_engine volshadow_test_shaders volshadow_shaders GTest::gtest volshadow_warnings)
+  volshadow_engine volshadow_test_support volshadow_test_shaders volshadow_shaders GTest::gtest
+  volshadow_warnings)
 target_include_directories(volshadow_gpu_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_gpu_tests PRIVATE
   VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(volshadow_gpu_tests
   PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300
+  DISCOVERY_TIMEOUT 60)
+
+# Image tests: shipped scenes against stored reference images (tests/image/image_test.cpp).
+file(GLOB image_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp")
+add_executable(volshadow_image_tests ${image_sources} "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
+target_link_libraries(volshadow_image_tests PRIVATE
+  volshadow_engine volshadow_test_support GTest::gtest volshadow_warnings)
+target_include_directories(volshadow_image_tests PRIVATE "${test_support_dir}")
+target_compile_definitions(volshadow_image_tests PRIVATE
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  VOLSHADOW_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(volshadow_image_tests
+  PROPERTIES LABELS "gpu;image" ENVIRONMENT "${gpu_env}" TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
 # The harness itself must fail a run that produced a validation message: this test makes one

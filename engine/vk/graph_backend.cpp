@@ -62,7 +62,7 @@ void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
     for (size_t i = 0; i < attachments.size(); ++i) {
         const fg::Attachment& a = attachments[i];
         VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        info.imageView = images[i]->view;
+        info.imageView = images[i]->subresourceView(a.level, a.layer);
         info.imageLayout = a.depth ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL
                                    : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
         info.loadOp = a.load == fg::LoadOp::Clear  ? VK_ATTACHMENT_LOAD_OP_CLEAR
@@ -70,7 +70,8 @@ void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
                                                    : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
         info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         info.clearValue = a.clear;
-        extent = {images[i]->desc.width, images[i]->desc.height};
+        extent = {std::max(1u, images[i]->desc.width >> a.level),
+                  std::max(1u, images[i]->desc.height >> a.level)};
         if (a.depth) {
             depth = info;
             hasDepth = true;

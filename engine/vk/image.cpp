@@ -73,8 +73,20 @@ Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usag
                                      : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
                                                        : VK_IMAGE_VIEW_TYPE_2D;
         view_ = makeView(type, 0, desc.mipLevels, 0, desc.layers);
-        levelViews_.assign(static_cast<size_t>(desc.mipLevels) * desc.layers, VK_NULL_HANDLE);
+        // Single-subresource views exist from the start so that PhysicalImage can hand them
+        // to passes that render into a mip level or a cube face.
+        if (desc.mipLevels * desc.layers > 1) {
+            for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+                for (uint32_t layer = 0; layer < desc.layers; ++layer) {
+                    levelViews_.push_back(makeView(VK_IMAGE_VIEW_TYPE_2D, level, 1, layer, 1));
+                }
+            }
+        }
     } catch (...) {
+        for (VkImageView view : levelViews_) {
+            vkDestroyImageView(device_, view, nullptr);
+        }
+        vkDestroyImageView(device_, view_, nullptr);
         vkDestroyImage(device_, image_, nullptr);
         vkFreeMemory(device_, memory_, nullptr);
         throw;
@@ -102,16 +114,12 @@ VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t level
     return view;
 }
 
-VkImageView Image::levelView(uint32_t level, uint32_t layer) {
+VkImageView Image::levelView(uint32_t level, uint32_t layer) const {
     if (level >= desc_.mipLevels || layer >= desc_.layers) {
         fail("Image::levelView: level {} layer {} outside a {}-level {}-layer image", level,
              layer, desc_.mipLevels, desc_.layers);
     }
-    VkImageView& view = levelViews_[static_cast<size_t>(level) * desc_.layers + layer];
-    if (view == VK_NULL_HANDLE) {
-        view = makeView(VK_IMAGE_VIEW_TYPE_2D, level, 1, layer, 1);
-    }
-    return view;
+    return levelViews_.empty() ? view_ : levelViews_[static_cast<size_t>(level) * desc_.layers + layer];
 }
 
 namespace {

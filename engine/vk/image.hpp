@@ -28,10 +28,10 @@ public:
     /// A view of every level and layer (a cube view for cube images).
     VkImageView view() const { return view_; }
     /// A 2D view of one level and layer, for rendering into it; owned by the image.
-    VkImageView levelView(uint32_t level, uint32_t layer = 0);
+    VkImageView levelView(uint32_t level, uint32_t layer = 0) const;
     const fg::ImageDesc& desc() const { return desc_; }
     VkImageUsageFlags usage() const { return usage_; }
-    fg::PhysicalImage physical() const { return {image_, view_, desc_}; }
+    fg::PhysicalImage physical() const { return {image_, view_, desc_, levelViews_}; }
 
 private:
     VkImageView makeView(VkImageViewType type, uint32_t level, uint32_t levels, uint32_t layer,

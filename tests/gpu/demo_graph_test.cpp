@@ -29,7 +29,7 @@ std::vector<float> renderDemo(vk::Context& context, passes::DemoPasses& demo, fg
         demo.addBlur(graph, pattern, kWidth, kHeight, passes::BlurAxis::X, form);
     (void)demo.addBlur(graph, blurredX, kWidth, kHeight, passes::BlurAxis::Y, form, target);
     // A pass nobody reads: compile must cull it, so it never runs.
-    (void)demo.addPattern(graph, kWidth, kHeight, form);
+    (void)demo.addPattern(graph, kWidth, kHeight, form, {}, 40.0f, "unused-pattern");
     graph.compile();
     if (dump != nullptr) {
         *dump = graph.dumpText();

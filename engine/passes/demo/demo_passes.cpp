@@ -61,14 +61,14 @@ DemoPasses::~DemoPasses() = default;
 
 fg::ImageHandle DemoPasses::addPattern(fg::FrameGraph& graph, uint32_t width, uint32_t height,
                                        fg::PassForm form, fg::ImageHandle target,
-                                       float frequency) {
+                                       float frequency, const std::string& name) {
     fg::ImageHandle written;
     Pipelines& p = *pipelines_;
-    graph.addPass("pattern", form, [&](fg::PassBuilder& builder) -> fg::ExecuteFn {
+    graph.addPass(name, form, [&](fg::PassBuilder& builder) -> fg::ExecuteFn {
         const fg::ImageHandle image =
             target.valid()
                 ? target
-                : builder.create("pattern", {.width = width, .height = height, .format = kFormat});
+                : builder.create(name, {.width = width, .height = height, .format = kFormat});
         const DemoParams params{{float(width), float(height)}, {0, 0}, frequency, 0};
         if (form == fg::PassForm::Fragment) {
             written = builder.writeColor(image, 0);

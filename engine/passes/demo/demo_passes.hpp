@@ -4,6 +4,7 @@
 // frame graph end to end (tests/gpu) and are the worked example of docs/architecture.md.
 
 #include <memory>
+#include <string>
 
 #include "fg/frame_graph.hpp"
 
@@ -24,7 +25,7 @@ public:
     /// new transient image when `target` is invalid; returns the written version.
     fg::ImageHandle addPattern(fg::FrameGraph& graph, uint32_t width, uint32_t height,
                                fg::PassForm form, fg::ImageHandle target = {},
-                               float frequency = 40.0f);
+                               float frequency = 40.0f, const std::string& name = "pattern");
     /// Blurs `source` along `axis` into `target` (same size), or into a new transient image.
     fg::ImageHandle addBlur(fg::FrameGraph& graph, fg::ImageHandle source, uint32_t width,
                             uint32_t height, BlurAxis axis, fg::PassForm form,

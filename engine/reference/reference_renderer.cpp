@@ -1,0 +1,88 @@
+#include "reference/reference_renderer.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/error.hpp"
+#include "reference/camera_rays.hpp"
+
+namespace vs::reference {
+
+ReferenceImages renderReference(const scene::Scene& scene, uint32_t width, uint32_t height,
+                                const SurfaceDistance& distances, const Visibility& visibility,
+                                const IntegratorOptions& options, const ProgressFn& progress) {
+    if (width == 0 || height == 0) {
+        fail("renderReference: empty image {}x{}", width, height);
+    }
+    if (!distances) {
+        fail("renderReference: no surface distance callback (use noSurfaces())");
+    }
+    const RayIntegrator integrator(scene, options);
+    const scene::Camera& camera = scene.camera;
+    ReferenceImages images{FloatImage::make(width, height, {"R", "G", "B"}),
+                           FloatImage::make(width, height, {"R", "G", "B"}),
+                           FloatImage::make(width, height, {"R", "G", "B"}),
+                           FloatImage::make(width, height, {"Z"})};
+
+    std::atomic<uint32_t> nextRow{0};
+    std::atomic<bool> stop{false};
+    std::mutex mutex;  // guards doneRows, firstError and the progress callback
+    uint32_t doneRows = 0;
+    std::exception_ptr firstError;
+
+    const auto store = [](FloatImage& image, uint32_t x, uint32_t y, const glm::dvec3& v) {
+        for (uint32_t c = 0; c < 3; ++c) {
+            image.at(x, y, c) = static_cast<float>(v[static_cast<int>(c)]);
+        }
+    };
+    const auto worker = [&] {
+        try {
+            for (uint32_t y = nextRow++; y < height && !stop; y = nextRow++) {
+                for (uint32_t x = 0; x < width; ++x) {
+                    const glm::dvec3 dir = cameraRayDirection(camera, width, height, x, y);
+                    const double far = farPlaneDistance(camera, dir);
+                    const std::optional<double> hit = distances(x, y, camera.position, dir);
+                    const double d = hit ? std::clamp(*hit, 0.0, far) : far;
+                    const RayIntegral ray = integrator.integrate(camera.position, dir, d, visibility);
+                    store(images.scatter, x, y, ray.scatter);
+                    store(images.transmittance, x, y, ray.transmittance);
+                    store(images.errorEstimate, x, y, ray.errorEstimate);
+                    images.distance.at(x, y, 0) = static_cast<float>(d);
+                }
+                const std::lock_guard lock(mutex);
+                ++doneRows;
+                if (progress) {
+                    progress(doneRows, height);
+                }
+            }
+        } catch (...) {
+            const std::lock_guard lock(mutex);
+            if (!firstError) {
+                firstError = std::current_exception();
+            }
+            stop = true;
+        }
+    };
+
+    const uint32_t threadCount = std::clamp(options.threads, 1u, height);
+    std::vector<std::thread> threads;
+    threads.reserve(threadCount - 1);
+    for (uint32_t i = 1; i < threadCount; ++i) {
+        threads.emplace_back(worker);
+    }
+    worker();  // the calling thread works too
+    for (std::thread& t : threads) {
+        t.join();
+    }
+    if (firstError) {
+        std::rethrow_exception(firstError);
+    }
+    return images;
+}
+
+}  // namespace vs::reference

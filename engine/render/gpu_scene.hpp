@@ -1,0 +1,36 @@
+#pragma once
+// A scene's data on the GPU: vertex and index buffers, and its textures (material base
+// colours and a spot light's projector texture) as sampled RGBA32F images.
+
+#include <memory>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "vk/buffer.hpp"
+#include "vk/image.hpp"
+
+namespace vs::render {
+
+class GpuScene {
+public:
+    GpuScene(vk::Context& context, const scene::Scene& scene);
+
+    const scene::Scene& scene() const { return scene_; }
+    bool hasGeometry() const { return indexCount_ > 0; }
+    VkBuffer vertexBuffer() const { return vertices_ ? vertices_->handle() : VK_NULL_HANDLE; }
+    VkBuffer indexBuffer() const { return indices_ ? indices_->handle() : VK_NULL_HANDLE; }
+    /// The base-colour texture of a material, or a white texel when it has none.
+    VkImageView materialTexture(uint32_t material) const;
+    /// The spot light's projector texture, if it has one.
+    VkImageView lightTexture() const;
+
+private:
+    const scene::Scene& scene_;
+    uint32_t indexCount_ = 0;
+    std::unique_ptr<vk::Buffer> vertices_;
+    std::unique_ptr<vk::Buffer> indices_;
+    std::vector<std::unique_ptr<vk::Image>> textures_;  // parallel to scene.textures
+    std::unique_ptr<vk::Image> white_;
+};
+
+}  // namespace vs::render

@@ -1,0 +1,55 @@
+#include "render/reference_frame.hpp"
+
+#include "reference/reference_renderer.hpp"
+#include "reference/surface_distance.hpp"
+#include "reference/visibility.hpp"
+
+namespace vs::render {
+
+FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& progress) {
+    const uint32_t w = in.settings.width;
+    const uint32_t h = in.settings.height;
+
+    // The camera pass writes 0 where a ray meets no surface; the reference reads negative
+    // values as "none" (0 would be a surface at the eye).
+    FloatImage distances = FloatImage::make(w, h, {"Z"});
+    for (size_t i = 0; i < distances.data.size(); ++i) {
+        const float d = in.surfaceDistance.at(i);
+        distances.data[i] = d > 0.0f ? d : -1.0f;
+    }
+    const reference::SurfaceDistance surfaces =
+        reference::surfacesFromDistanceMap(std::move(distances), in.scene.camera);
+
+    std::unique_ptr<reference::Visibility> visibility;
+    if (in.shadowMap.empty()) {
+        visibility = std::make_unique<reference::AlwaysLit>();
+    } else {
+        visibility = std::make_unique<reference::ShadowMapVisibility>(
+            in.projection, in.settings.shadowSize, in.shadowMap);
+    }
+    reference::IntegratorOptions options;
+    options.relativeTolerance = in.settings.referenceTolerance;
+    reference::ReferenceImages images = reference::renderReference(
+        in.scene, w, h, surfaces, *visibility, options,
+        [&progress](uint32_t done, uint32_t total) {
+            if (progress) {
+                progress(done, total);
+            }
+        });
+
+    switch (in.settings.aov) {
+        case Aov::Scatter: return std::move(images.scatter);
+        case Aov::Transmittance: return std::move(images.transmittance);
+        case Aov::Final: break;
+    }
+    FloatImage out = std::move(images.scatter);
+    for (size_t p = 0; p < size_t(w) * h; ++p) {
+        for (size_t c = 0; c < 3; ++c) {
+            const float surface = in.surfaceRadiance.empty() ? 0.0f : in.surfaceRadiance[p * 4 + c];
+            out.data[p * 3 + c] += surface * images.transmittance.data[p * 3 + c];
+        }
+    }
+    return out;
+}
+
+}  // namespace vs::render

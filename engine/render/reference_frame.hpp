@@ -1,0 +1,26 @@
+#pragma once
+// The CPU reference as a render method: the GPU renders the shadow map and the camera's
+// surface distances, the CPU integrates equation (1) per pixel in double precision with the
+// same shadow map for visibility (engine/reference).
+
+#include <vector>
+
+#include "image/float_image.hpp"
+#include "render/render_settings.hpp"
+#include "render/renderer.hpp"
+#include "scene/light_projection.hpp"
+
+namespace vs::render {
+
+struct ReferenceInputs {
+    const scene::Scene& scene;
+    const scene::LightProjection& projection;
+    const RenderSettings& settings;
+    std::vector<float> surfaceDistance;  ///< width * height, 0 = no surface
+    std::vector<float> shadowMap;        ///< faces * size * size; empty without geometry
+    std::vector<float> surfaceRadiance;  ///< width * height * 4 (for the final AOV)
+};
+
+FloatImage renderReferenceFrame(const ReferenceInputs& inputs, const ProgressFn& progress);
+
+}  // namespace vs::render

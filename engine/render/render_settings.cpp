@@ -1,0 +1,47 @@
+#include "render/render_settings.hpp"
+
+#include "core/error.hpp"
+#include "dx9/profile.hpp"
+
+namespace vs::render {
+
+const char* toString(Method method) {
+    switch (method) {
+        case Method::Raymarch: return "raymarch";
+        case Method::Reference: return "reference";
+        case Method::Minmax: return "minmax";
+    }
+    return "?";
+}
+
+const char* toString(Aov aov) {
+    switch (aov) {
+        case Aov::Final: return "final";
+        case Aov::Scatter: return "scatter";
+        case Aov::Transmittance: return "transmittance";
+    }
+    return "?";
+}
+
+void validateSettings(const RenderSettings& s) {
+    if (s.width == 0 || s.height == 0 || s.width > dx9::kMaxImageSide ||
+        s.height > dx9::kMaxImageSide) {
+        fail("--size {}x{}: each side must be between 1 and {}", s.width, s.height,
+             dx9::kMaxImageSide);
+    }
+    if (s.steps == 0 || s.steps > 16384) {
+        fail("--steps {}: must be between 1 and 16384", s.steps);
+    }
+    if (s.shadowSize < 16 || s.shadowSize > dx9::kMaxImageSide) {
+        fail("--shadow-size {}: must be between 16 and {}", s.shadowSize, dx9::kMaxImageSide);
+    }
+    if (!(s.referenceTolerance > 0.0 && s.referenceTolerance < 1.0)) {
+        fail("--tolerance {}: must be in (0, 1)", s.referenceTolerance);
+    }
+    if (s.method == Method::Minmax) {
+        fail("--method minmax: the min-max mipmap method is not implemented yet; use raymarch "
+             "or reference");
+    }
+}
+
+}  // namespace vs::render

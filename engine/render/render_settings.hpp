@@ -1,0 +1,31 @@
+#pragma once
+// What one `volshadow render` frame computes, and how.
+
+#include <cstdint>
+#include <string>
+
+#include "fg/frame_graph.hpp"
+
+namespace vs::render {
+
+enum class Method { Raymarch, Reference, Minmax };
+enum class Aov { Final, Scatter, Transmittance };
+
+const char* toString(Method method);
+const char* toString(Aov aov);
+
+struct RenderSettings {
+    uint32_t width = 512;
+    uint32_t height = 384;
+    Method method = Method::Raymarch;
+    uint32_t steps = 256;        ///< ray-march steps per ray
+    uint32_t shadowSize = 1024;  ///< side of the shadow map (each cube face for a point light)
+    fg::PassForm path = fg::PassForm::Fragment;  ///< form of the scattering pass
+    Aov aov = Aov::Final;
+    double referenceTolerance = 1e-4;  ///< relative tolerance of the CPU reference per ray
+};
+
+/// Checks ranges; throws vs::Error naming the setting (as its command-line flag).
+void validateSettings(const RenderSettings& settings);
+
+}  // namespace vs::render

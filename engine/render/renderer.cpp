@@ -1,0 +1,243 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+
+#include "core/error.hpp"
+#include "passes/camera/camera_pass.hpp"
+#include "passes/composite/composite_pass.hpp"
+#include "passes/shadow_map/shadow_map_pass.hpp"
+#include "render/frame_uniforms.hpp"
+#include "render/gpu_scene.hpp"
+#include "render/reference_frame.hpp"
+#include "scene/light_projection.hpp"
+#include "vk/buffer.hpp"
+#include "vk/context.hpp"
+#include "vk/graph_backend.hpp"
+#include "vk/image.hpp"
+#include "vk/pipeline_library.hpp"
+#include "volumetrics.hpp"
+
+namespace vs::render {
+
+namespace {
+
+constexpr VkImageUsageFlags kOutputUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+    VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+FloatImage rgbFromRgba(const std::vector<float>& rgba, uint32_t width, uint32_t height) {
+    FloatImage image = FloatImage::make(width, height, {"R", "G", "B"});
+    for (size_t i = 0; i < size_t(width) * height; ++i) {
+        for (size_t c = 0; c < 3; ++c) {
+            image.data[i * 3 + c] = rgba[i * 4 + c];
+        }
+    }
+    return image;
+}
+
+/// Median per pass over several frames (passes keep their order).
+std::vector<vk::PassTime> medianTimes(const std::vector<std::vector<vk::PassTime>>& frames) {
+    std::vector<vk::PassTime> out;
+    if (frames.empty()) {
+        return out;
+    }
+    for (size_t p = 0; p < frames.front().size(); ++p) {
+        std::vector<double> ms;
+        for (const std::vector<vk::PassTime>& frame : frames) {
+            ms.push_back(frame.at(p).ms);
+        }
+        std::sort(ms.begin(), ms.end());
+        out.push_back({frames.front()[p].name, ms[ms.size() / 2]});
+    }
+    return out;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+    Impl(vk::Context& c, const scene::Scene& s)
+        : context(c),
+          scene(s),
+          projection(scene::makeLightProjection(s)),
+          gpuScene(c, s),
+          pipelines(c),
+          nearest(c, false),
+          linear(c, true),
+          frameBuffer(c, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
+          pool(c),
+          resources{pipelines,          nearest.handle(), linear.handle(), frameBuffer.handle(),
+                    sizeof(FrameUniforms), gpuScene} {}
+
+    /// Images the frame writes that the caller reads back afterwards.
+    struct Outputs {
+        std::unique_ptr<vk::Image> aov;
+        std::unique_ptr<vk::Image> shadowMap;
+        std::unique_ptr<vk::Image> surfaceDistance;
+        std::unique_ptr<vk::Image> surfaceRadiance;
+    };
+
+    void writeUniforms(const RenderSettings& settings) {
+        const FrameUniforms uniforms = makeFrameUniforms(
+            scene, projection, settings.width, settings.height, settings.shadowSize, settings.steps);
+        std::memcpy(frameBuffer.mapped(), &uniforms, sizeof(uniforms));
+    }
+
+    /// Builds the frame into `graph`. The GPU methods read back the requested AOV; the
+    /// reference method reads back the shadow map and the surface distances for the CPU.
+    void buildFrame(fg::FrameGraph& graph, const RenderSettings& settings, Outputs& outputs) {
+        const uint32_t w = settings.width;
+        const uint32_t h = settings.height;
+        const bool reference = settings.method == Method::Reference;
+        const fg::Access& readable = fg::access::kTransferSrc;
+
+        fg::ImageHandle shadowTarget;
+        passes::CameraOutputs cameraTargets;
+        fg::ImageHandle aovTarget;
+        if (reference) {
+            if (scene.hasGeometry()) {
+                outputs.shadowMap = std::make_unique<vk::Image>(
+                    context, passes::shadowMapDesc(projection, settings.shadowSize), kOutputUsage);
+                shadowTarget = graph.importImage("shadow-map (read back)",
+                                                 outputs.shadowMap->physical(),
+                                                 fg::access::kNone, readable);
+            }
+            outputs.surfaceDistance = std::make_unique<vk::Image>(
+                context, fg::ImageDesc{.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT},
+                kOutputUsage);
+            cameraTargets.surfaceDistance = graph.importImage(
+                "surface-distance (read back)", outputs.surfaceDistance->physical(),
+                fg::access::kNone, readable);
+            if (settings.aov == Aov::Final) {
+                outputs.surfaceRadiance = std::make_unique<vk::Image>(
+                    context, fg::ImageDesc{.width = w, .height = h}, kOutputUsage);
+                cameraTargets.surfaceRadiance = graph.importImage(
+                    "surface-radiance (read back)", outputs.surfaceRadiance->physical(),
+                    fg::access::kNone, readable);
+            }
+        } else {
+            outputs.aov = std::make_unique<vk::Image>(context, fg::ImageDesc{.width = w, .height = h},
+                                                      kOutputUsage);
+            aovTarget = graph.importImage(fmt::format("{} (read back)", toString(settings.aov)),
+                                          outputs.aov->physical(), fg::access::kNone, readable);
+        }
+
+        fg::ImageHandle shadowMap;
+        if (scene.hasGeometry()) {
+            shadowMap = passes::addShadowMapPasses(graph, resources, projection,
+                                                   settings.shadowSize, shadowTarget);
+        }
+        const passes::CameraOutputs camera =
+            passes::addCameraPass(graph, resources, w, h, shadowMap, cameraTargets);
+        if (reference) {
+            return;
+        }
+
+        fg::ImageHandle scatter;
+        if (scene.medium) {
+            const VolumetricsInputs inputs{.width = w,
+                                           .height = h,
+                                           .form = settings.path,
+                                           .surfaceDistance = camera.surfaceDistance,
+                                           .shadowMap = shadowMap};
+            scatter = addVolumetrics(graph, resources, inputs,
+                                     settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{});
+        }
+        passes::CompositeTargets targets;
+        if (settings.aov == Aov::Final) {
+            targets.finalRadiance = aovTarget;
+        } else if (settings.aov == Aov::Transmittance) {
+            targets.transmittance = aovTarget;
+        }
+        if (settings.aov != Aov::Scatter || !scene.medium) {
+            (void)passes::addCompositePass(graph, resources, w, h, camera.surfaceRadiance,
+                                           camera.surfaceDistance, scatter, targets);
+        }
+    }
+
+    vk::Context& context;
+    const scene::Scene& scene;
+    scene::LightProjection projection;
+    GpuScene gpuScene;
+    vk::PipelineLibrary pipelines;
+    vk::Sampler nearest;
+    vk::Sampler linear;
+    vk::Buffer frameBuffer;
+    vk::TransientPool pool;
+    passes::PassResources resources;
+};
+
+Renderer::Renderer(vk::Context& context, const scene::Scene& scene)
+    : impl_(std::make_unique<Impl>(context, scene)) {}
+
+Renderer::~Renderer() = default;
+
+std::string Renderer::describeGraph(const RenderSettings& settings, bool dot) {
+    validateSettings(settings);
+    fg::FrameGraph graph;
+    Impl::Outputs outputs;
+    impl_->buildFrame(graph, settings, outputs);
+    graph.compile();
+    return dot ? graph.dumpDot() : graph.dumpText();
+}
+
+FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrames,
+                             const ProgressFn& progress) {
+    validateSettings(settings);
+    Impl& impl = *impl_;
+    FrameResult result;
+    const bool aovIsEmpty = settings.method != Method::Reference && !impl.scene.medium &&
+                            settings.aov != Aov::Final;
+    if (aovIsEmpty) {
+        // Without a medium nothing scatters and nothing is attenuated: no pass to run.
+        const float value = settings.aov == Aov::Transmittance ? 1.0f : 0.0f;
+        result.image = FloatImage::make(settings.width, settings.height, {"R", "G", "B"}, value);
+        return result;
+    }
+
+    impl.writeUniforms(settings);
+    fg::FrameGraph graph;
+    Impl::Outputs outputs;
+    impl.buildFrame(graph, settings, outputs);
+    graph.compile();
+    result.graphText = graph.dumpText();
+
+    std::vector<std::vector<vk::PassTime>> frames;
+    const uint32_t runs = timedFrames == 0 ? 1 : timedFrames + 1;
+    for (uint32_t run = 0; run < runs; ++run) {
+        std::vector<vk::PassTime> times = vk::runGraph(impl.context, graph, impl.pool);
+        // The first run of a timed series pays for pipeline JIT compilation: skip it.
+        if (timedFrames == 0 || run > 0) {
+            frames.push_back(std::move(times));
+        }
+    }
+    result.passes = medianTimes(frames);
+
+    const fg::Access& readable = fg::access::kTransferSrc;
+    if (settings.method != Method::Reference) {
+        result.image = rgbFromRgba(vk::readbackFloats(impl.context, *outputs.aov, readable),
+                                   settings.width, settings.height);
+        return result;
+    }
+
+    ReferenceInputs inputs{.scene = impl.scene,
+                           .projection = impl.projection,
+                           .settings = settings,
+                           .surfaceDistance = vk::readbackFloats(impl.context,
+                                                                 *outputs.surfaceDistance, readable)};
+    if (outputs.surfaceRadiance) {
+        inputs.surfaceRadiance = vk::readbackFloats(impl.context, *outputs.surfaceRadiance, readable);
+    }
+    if (outputs.shadowMap) {
+        for (uint32_t face = 0; face < impl.projection.faces; ++face) {
+            const std::vector<float> texels =
+                vk::readbackFloats(impl.context, *outputs.shadowMap, readable, 0, face);
+            inputs.shadowMap.insert(inputs.shadowMap.end(), texels.begin(), texels.end());
+        }
+    }
+    result.image = renderReferenceFrame(inputs, progress);
+    return result;
+}
+
+}  // namespace vs::render

@@ -1,0 +1,51 @@
+#pragma once
+// Renders a scene: builds the frame graph of the passes the scene needs (shadow map, camera,
+// scattering, composite), runs it on the device and reads the requested AOV back.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "image/float_image.hpp"
+#include "render/render_settings.hpp"
+#include "scene/scene.hpp"
+#include "vk/gpu_timer.hpp"
+
+namespace vs::vk {
+class Context;
+}
+
+namespace vs::render {
+
+/// Progress of a long CPU computation: (done, total).
+using ProgressFn = std::function<void(size_t, size_t)>;
+
+struct FrameResult {
+    FloatImage image;                  ///< the requested AOV, channels R,G,B
+    std::vector<vk::PassTime> passes;  ///< GPU time per pass of the last timed frame
+    std::string graphText;             ///< the compiled graph that ran
+};
+
+class Renderer {
+public:
+    Renderer(vk::Context& context, const scene::Scene& scene);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// Renders one frame. `timedFrames` > 0 runs a warm-up frame first, then that many
+    /// frames, and reports the per-pass median.
+    FrameResult render(const RenderSettings& settings, uint32_t timedFrames = 0,
+                       const ProgressFn& progress = {});
+
+    /// The compiled graph `render` would run, as text or Graphviz DOT.
+    std::string describeGraph(const RenderSettings& settings, bool dot);
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vs::render

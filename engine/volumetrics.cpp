@@ -1,0 +1,13 @@
+#include "volumetrics.hpp"
+
+#include "passes/raymarch/raymarch_pass.hpp"
+
+namespace vs {
+
+fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResources& resources,
+                               const VolumetricsInputs& inputs, fg::ImageHandle target) {
+    return passes::addRaymarchPass(graph, resources, inputs.width, inputs.height, inputs.form,
+                                   inputs.surfaceDistance, inputs.shadowMap, target);
+}
+
+}  // namespace vs

@@ -1,0 +1,27 @@
+#pragma once
+// The entry point that adds volumetric in-scattering to a frame graph: a host engine hands
+// in its camera's surface distances and the light's shadow map, and gets the in-scattered
+// radiance L(v) per pixel back as a graph image. Only the passes the inputs call for are
+// added (see docs/architecture.md, "Simulate only what the scene calls for").
+
+#include <cstdint>
+
+#include "fg/frame_graph.hpp"
+#include "passes/pass_resources.hpp"
+
+namespace vs {
+
+struct VolumetricsInputs {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    fg::PassForm form = fg::PassForm::Fragment;
+    fg::ImageHandle surfaceDistance;  ///< R32F eye-to-surface distance, 0 = no surface
+    fg::ImageHandle shadowMap;        ///< invalid when nothing casts shadows
+};
+
+/// Adds the scattering passes; returns the in-scattered radiance (RGBA32F). Writes into
+/// `target` when it is valid.
+fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResources& resources,
+                               const VolumetricsInputs& inputs, fg::ImageHandle target = {});
+
+}  // namespace vs

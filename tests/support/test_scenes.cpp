@@ -1,0 +1,66 @@
+#include "support/test_scenes.hpp"
+
+namespace vs::test {
+
+void updateBounds(scene::Scene& scene) {
+    scene.bounds = {};
+    for (const scene::Vertex& v : scene.vertices) {
+        const glm::dvec3 p(v.position);
+        if (scene.bounds.empty) {
+            scene.bounds = {p, p, false};
+        }
+        scene.bounds.min = glm::min(scene.bounds.min, p);
+        scene.bounds.max = glm::max(scene.bounds.max, p);
+    }
+}
+
+scene::Scene occluderScene(scene::LightType type, double side) {
+    scene::Scene s;
+    s.source = "occluderScene";
+    s.camera.position = {2.5, 0.3, 1.2};
+    s.camera.forward = glm::normalize(glm::dvec3(0, 0, 0.5) - s.camera.position);
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
+    s.camera.up = glm::cross(right, s.camera.forward);
+    s.camera.yfov = 0.9;
+    s.camera.znear = 0.05;
+    s.camera.zfar = 12.0;
+
+    s.light.type = type;
+    s.light.position = {0, 0, 3};
+    s.light.direction = {0, 0, -1};
+    s.light.up = {0, 1, 0};
+    s.light.intensity = type == scene::LightType::Directional ? glm::dvec3(1.5) : glm::dvec3(8.0);
+    s.light.innerConeAngle = 0.3;
+    s.light.outerConeAngle = 0.6;
+    s.medium = scene::Medium{{0.2, 0.2, 0.2}, {0.05, 0.05, 0.05}, 0.3};
+
+    const float h = static_cast<float>(side / 2);
+    const glm::vec3 n(0, 0, 1);
+    s.vertices = {{{-h, -h, 0}, n, {0, 1}},
+                  {{h, -h, 0}, n, {1, 1}},
+                  {{h, h, 0}, n, {1, 0}},
+                  {{-h, h, 0}, n, {0, 0}}};
+    s.indices = {0, 1, 2, 0, 2, 3};
+    s.materials = {scene::Material{}};
+    s.draws = {{0, 6, 0}};
+    updateBounds(s);
+    return s;
+}
+
+scene::Scene emptyScene() {
+    scene::Scene s;
+    s.source = "emptyScene";
+    s.camera.position = {0, 0, 0};
+    s.camera.forward = {0, 0, -1};
+    s.camera.up = {0, 1, 0};
+    s.camera.yfov = 0.8;
+    s.camera.znear = 0.05;
+    s.camera.zfar = 10.0;
+    s.light.type = scene::LightType::Point;
+    s.light.position = {0.3, 0.2, -4};
+    s.light.intensity = glm::dvec3(5.0);
+    s.medium = scene::Medium{{1e-3, 1e-3, 1e-3}, {0, 0, 0}, 0.0};
+    return s;
+}
+
+}  // namespace vs::test

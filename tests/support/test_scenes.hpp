@@ -1,0 +1,21 @@
+#pragma once
+// Small scenes built in code for tests that must not depend on the shipped glTF files.
+
+#include "scene/scene.hpp"
+
+namespace vs::test {
+
+/// A square occluder of side `side` in the plane z = 0 centred on the origin, lit from +z by
+/// a light of `type` (point and spot at (0, 0, 3), directional travelling along -z), seen by
+/// a camera at (2.5, 0.3, 1.2) looking at (0, 0, 0.5); a medium with sigma_s 0.2, sigma_a
+/// 0.05, g 0.3.
+scene::Scene occluderScene(scene::LightType type, double side = 1.0);
+
+/// No geometry; a point light at (0, 0, -4) in front of a camera at the origin looking down
+/// -z; isotropic thin medium.
+scene::Scene emptyScene();
+
+/// Recomputes Scene::bounds from the vertices.
+void updateBounds(scene::Scene& scene);
+
+}  // namespace vs::test

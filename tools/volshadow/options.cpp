@@ -1,0 +1,134 @@
+#include "options.hpp"
+
+#include <charconv>
+
+#include "core/error.hpp"
+#include "default_scene.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace vs::cli {
+
+namespace {
+
+void addVector(CLI::App& command, const std::string& flag, std::vector<double>& target,
+               const std::string& help) {
+    command.add_option(flag, target, help)->expected(3)->delimiter(',')->type_name("X,Y,Z");
+}
+
+std::optional<glm::dvec3> vec3(const std::vector<double>& values) {
+    if (values.empty()) {
+        return std::nullopt;
+    }
+    return glm::dvec3(values[0], values[1], values[2]);
+}
+
+uint32_t parseSide(const std::string& text, const std::string& whole) {
+    uint32_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size()) {
+        fail("--size {}: expected WIDTHxHEIGHT, e.g. 512x384", whole);
+    }
+    return value;
+}
+
+}  // namespace
+
+void addCommonOptions(CLI::App& command, CommonOptions& o) {
+    command.add_option("scene", o.scenePath,
+                       "glTF 2.0 scene (.gltf or .glb); default: the built-in colonnade scene");
+    command.add_option("--size", o.size, "output size WIDTHxHEIGHT")->capture_default_str();
+    command.add_option("--method", o.method, "raymarch | reference | minmax")
+        ->check(CLI::IsMember({"raymarch", "reference", "minmax"}))
+        ->capture_default_str();
+    command.add_option("--steps", o.settings.steps, "ray-march steps per camera ray")
+        ->capture_default_str();
+    command.add_option("--shadow-size", o.settings.shadowSize,
+                       "shadow map side in texels (each cube face for a point light)")
+        ->capture_default_str();
+    command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
+        ->check(CLI::IsMember({"fragment", "compute"}))
+        ->capture_default_str();
+    command.add_option("--aov", o.aov,
+                       "what to write: final (surface * transmittance + scattering), scatter "
+                       "(in-scattered radiance alone) or transmittance (exp(-sigma_t d))")
+        ->check(CLI::IsMember({"final", "scatter", "transmittance"}))
+        ->capture_default_str();
+    command.add_option("--tolerance", o.settings.referenceTolerance,
+                       "relative tolerance per ray of --method reference")
+        ->capture_default_str();
+    command.add_option("--device", o.context.device,
+                       "Vulkan device by index or name substring (default lavapipe; also "
+                       "VOLSHADOW_DEVICE)");
+    command.add_flag("--validate", o.context.validate,
+                     "enable the validation layer with synchronization validation (also "
+                     "VOLSHADOW_VALIDATE=1)");
+
+    CLI::App* overrides = &command;
+    const std::string group = "Scene overrides";
+    auto grouped = [&](CLI::Option* option) { option->group(group); };
+    addVector(*overrides, "--sigma-s", o.sigmaS, "medium scattering coefficient per unit, R,G,B");
+    addVector(*overrides, "--sigma-a", o.sigmaA, "medium absorption coefficient per unit, R,G,B");
+    grouped(command.add_option("--g", o.g, "Henyey-Greenstein g, |g| < 1 (> 0: forward)"));
+    grouped(command.add_flag("--no-medium", o.noMedium, "remove the scene's medium"));
+    addVector(*overrides, "--light-position", o.lightPosition, "light position (point, spot)");
+    addVector(*overrides, "--light-direction", o.lightDirection,
+              "direction the light travels (spot, directional)");
+    addVector(*overrides, "--light-intensity", o.lightIntensity,
+              "I0 (point, spot) or irradiance E (directional), R,G,B");
+    grouped(command.add_option("--spot-inner", o.spotInner, "spot inner cone angle, radians"));
+    grouped(command.add_option("--spot-outer", o.spotOuter, "spot outer cone angle, radians"));
+    addVector(*overrides, "--camera-position", o.cameraPosition, "camera position");
+    addVector(*overrides, "--camera-target", o.cameraTarget, "point the camera looks at");
+    grouped(command.add_option("--yfov", o.yfov, "vertical field of view, radians"));
+    grouped(command.add_option("--znear", o.znear, "camera near plane"));
+    grouped(command.add_option("--zfar", o.zfar, "camera far plane (rays without a surface end here)"));
+    for (const char* name : {"--sigma-s", "--sigma-a", "--light-position", "--light-direction",
+                             "--light-intensity", "--camera-position", "--camera-target"}) {
+        command.get_option(name)->group(group);
+    }
+}
+
+render::RenderSettings resolveSettings(CommonOptions& o) {
+    render::RenderSettings s = o.settings;
+    const size_t x = o.size.find('x');
+    if (x == std::string::npos) {
+        fail("--size {}: expected WIDTHxHEIGHT, e.g. 512x384", o.size);
+    }
+    s.width = parseSide(o.size.substr(0, x), o.size);
+    s.height = parseSide(o.size.substr(x + 1), o.size);
+    s.method = o.method == "reference" ? render::Method::Reference
+               : o.method == "minmax"  ? render::Method::Minmax
+                                       : render::Method::Raymarch;
+    s.path = o.path == "compute" ? fg::PassForm::Compute : fg::PassForm::Fragment;
+    s.aov = o.aov == "scatter"         ? render::Aov::Scatter
+            : o.aov == "transmittance" ? render::Aov::Transmittance
+                                       : render::Aov::Final;
+    render::validateSettings(s);
+    return s;
+}
+
+scene::Scene loadSceneWithOverrides(const CommonOptions& o) {
+    scene::Scene scene = o.scenePath.empty()
+                             ? scene::loadSceneFromMemory(defaultSceneBytes(), kDefaultSceneName,
+                                                          std::filesystem::current_path())
+                             : scene::loadScene(o.scenePath);
+    scene::SceneOverrides overrides;
+    overrides.sigmaS = vec3(o.sigmaS);
+    overrides.sigmaA = vec3(o.sigmaA);
+    overrides.g = o.g;
+    overrides.noMedium = o.noMedium;
+    overrides.lightPosition = vec3(o.lightPosition);
+    overrides.lightDirection = vec3(o.lightDirection);
+    overrides.lightIntensity = vec3(o.lightIntensity);
+    overrides.spotInner = o.spotInner;
+    overrides.spotOuter = o.spotOuter;
+    overrides.cameraPosition = vec3(o.cameraPosition);
+    overrides.cameraTarget = vec3(o.cameraTarget);
+    overrides.yfov = o.yfov;
+    overrides.znear = o.znear;
+    overrides.zfar = o.zfar;
+    scene::applyOverrides(scene, overrides);
+    return scene;
+}
+
+}  // namespace vs::cli

@@ -1,0 +1,42 @@
+#pragma once
+// Command-line options shared by `render` and `graph`: the scene, the render settings and the
+// scene overrides for sweeps.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "render/render_settings.hpp"
+#include "scene/overrides.hpp"
+#include "scene/scene.hpp"
+#include "vk/context.hpp"
+
+namespace vs::cli {
+
+struct CommonOptions {
+    std::string scenePath;  ///< empty: the built-in default scene
+    std::string size = "512x384";
+    std::string method = "raymarch";
+    std::string path = "fragment";
+    std::string aov = "final";
+    render::RenderSettings settings;
+    vk::ContextOptions context;
+
+    std::vector<double> sigmaS, sigmaA, lightPosition, lightDirection, lightIntensity,
+        cameraPosition, cameraTarget;
+    std::optional<double> g, spotInner, spotOuter, yfov, znear, zfar;
+    bool noMedium = false;
+};
+
+/// Adds the shared flags to `command`, documented for --help.
+void addCommonOptions(CLI::App& command, CommonOptions& options);
+
+/// Turns the parsed strings into settings; throws vs::Error naming the flag.
+render::RenderSettings resolveSettings(CommonOptions& options);
+
+/// Loads the scene (or the built-in one) and applies the overrides.
+scene::Scene loadSceneWithOverrides(const CommonOptions& options);
+
+}  // namespace vs::cli

@@ -1,0 +1,102 @@
+// `volshadow render`: renders a scene to an EXR or PNG image.
+
+#include <chrono>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/atomic_write.hpp"
+#include "image/image_io.hpp"
+#include "options.hpp"
+#include "render/renderer.hpp"
+
+namespace vs::cli {
+
+namespace {
+
+struct RenderOptions {
+    CommonOptions common;
+    std::string output;
+    std::string timings;
+    uint32_t repeat = 1;
+    float exposure = 1.0f;
+};
+
+std::string timingsJson(const render::FrameResult& result, const render::RenderSettings& s,
+                        uint32_t repeat) {
+    nlohmann::json passes = nlohmann::json::array();
+    double total = 0.0;
+    for (const vk::PassTime& pass : result.passes) {
+        passes.push_back({{"name", pass.name}, {"ms", pass.ms}});
+        total += pass.ms;
+    }
+    const nlohmann::json json{{"passes", passes},
+                              {"total_ms", total},
+                              {"frames", repeat},
+                              {"statistic", repeat > 1 ? "median" : "single"},
+                              {"method", render::toString(s.method)},
+                              {"width", s.width},
+                              {"height", s.height}};
+    return json.dump(2) + "\n";
+}
+
+int run(RenderOptions& o) {
+    // Refuse an unusable output name before spending time on the frame.
+    (void)imageFormatFor(o.output);
+    if (!o.timings.empty() && std::filesystem::path(o.timings).extension() != ".json") {
+        fail("--timings {}: the timings file must end in .json", o.timings);
+    }
+    if (o.repeat == 0) {
+        fail("--repeat 0: must be at least 1");
+    }
+    const render::RenderSettings settings = resolveSettings(o.common);
+    const scene::Scene scene = loadSceneWithOverrides(o.common);
+    vk::Context context(o.common.context);
+    render::Renderer renderer(context, scene);
+
+    const bool timed = !o.timings.empty();
+    render::ProgressFn progress;
+    if (settings.method == render::Method::Reference) {
+        progress = [](size_t done, size_t total) {
+            fmt::print(stderr, "\rreference: {}/{} rows", done, total);
+            if (done == total) {
+                fmt::print(stderr, "\n");
+            }
+        };
+    }
+    const render::FrameResult result =
+        renderer.render(settings, timed ? o.repeat : 0, progress);
+    writeImage(o.output, result.image, PngOptions{.toneMap = {.exposure = o.exposure}});
+    if (timed) {
+        writeTextFileAtomically(o.timings, timingsJson(result, settings, o.repeat));
+    }
+    if (context.validationEnabled() && context.validationLog().count() > 0) {
+        fail("{} validation message(s) while rendering (see above)",
+             context.validationLog().count());
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+RunFn addRenderCommand(CLI::App& app) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* command = app.add_subcommand("render", "render a scene to an image");
+    addCommonOptions(*command, options->common);
+    command->add_option("-o,--output", options->output,
+                        "output image: .exr (linear float32, channels R,G,B) or .png "
+                        "(tone-mapped, sRGB)")
+        ->required();
+    command->add_option("--exposure", options->exposure, "exposure before the PNG tone curve")
+        ->capture_default_str();
+    command->add_option("--timings", options->timings,
+                        "write per-pass GPU times of the frame as JSON (after a warm-up frame)");
+    command->add_option("--repeat", options->repeat,
+                        "with --timings: time this many frames and report the median")
+        ->capture_default_str();
+    return [options] { return run(*options); };
+}
+
+}  // namespace vs::cli
