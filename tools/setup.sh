@@ -11,7 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools
   libeigen3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang clang-tidy clang-format
+  clang clang-tidy clang-format graphviz
 )
 
 missing=()
