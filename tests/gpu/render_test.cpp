@@ -1,0 +1,163 @@
+// The renderer end to end on scenes built in code: both forms of the ray march agree, the
+// ray march converges to the CPU reference (same shadow map) at the rate its step size
+// predicts, the AOVs are consistent, and the graph holds only the passes a scene needs.
+
+#include <cmath>
+#include <iostream>
+
+#include "gpu/gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "render/renderer.hpp"
+#include "support/test_scenes.hpp"
+
+namespace vs::test {
+namespace {
+
+render::RenderSettings smallSettings(render::Method method, render::Aov aov, uint32_t steps) {
+    render::RenderSettings s;
+    s.width = 48;
+    s.height = 36;
+    s.method = method;
+    s.aov = aov;
+    s.steps = steps;
+    s.shadowSize = 256;
+    return s;
+}
+
+double relativeL1(const FloatImage& a, const FloatImage& reference) {
+    EXPECT_EQ(countNonFinite(a), 0u);
+    EXPECT_EQ(countNonFinite(reference), 0u);
+    return compareImages(a, reference).relativeL1;
+}
+
+class Render : public GpuTest {};
+
+TEST_F(Render, FragmentAndComputeRayMarchAgree) {
+    for (scene::LightType type :
+         {scene::LightType::Point, scene::LightType::Spot, scene::LightType::Directional}) {
+        const scene::Scene s = occluderScene(type);
+        render::Renderer renderer(context(), s);
+        render::RenderSettings settings = smallSettings(render::Method::Raymarch, render::Aov::Scatter, 128);
+        const FloatImage fragment = renderer.render(settings).image;
+        settings.path = fg::PassForm::Compute;
+        const FloatImage compute = renderer.render(settings).image;
+        // The same shader function in both forms: only the JIT's float contraction differs.
+        EXPECT_LT(relativeL1(compute, fragment), 1e-5) << scene::toString(type);
+    }
+}
+
+// Without occluders the integrand is smooth and the midpoint rule converges as h^2; with an
+// occluder the visibility steps make it first order (h). Errors are against the CPU
+// reference on the same shadow map.
+void expectConvergence(const scene::Scene& s, double minRatio, double maxRatio) {
+    render::Renderer renderer(gpuContext(), s);
+    const FloatImage reference =
+        renderer.render(smallSettings(render::Method::Reference, render::Aov::Scatter, 1)).image;
+    std::vector<double> errors;
+    for (uint32_t steps : {32u, 64u, 128u, 256u}) {
+        errors.push_back(relativeL1(
+            renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, steps)).image,
+            reference));
+    }
+    for (size_t i = 0; i + 1 < errors.size(); ++i) {
+        const double ratio = errors[i] / errors[i + 1];
+        EXPECT_GT(ratio, minRatio) << s.source << " steps " << (32 << i) << " errors " << errors[i]
+                                   << " -> " << errors[i + 1];
+        EXPECT_LT(ratio, maxRatio) << s.source << " steps " << (32 << i);
+    }
+    EXPECT_LT(errors.back(), 0.02) << s.source;
+    std::cout << s.source << " ray-march error vs reference at 32..256 steps:";
+    for (double e : errors) {
+        std::cout << " " << e;
+    }
+    std::cout << "\n";
+}
+
+TEST_F(Render, RayMarchConvergesQuadraticallyWithoutOccluders) {
+    // The light off screen, so no ray passes close to it: the integrand is smooth along
+    // every ray and the midpoint rule is in its h^2 regime from 32 steps on.
+    scene::Scene s = emptyScene();
+    s.light.position = {3.0, 0.0, -4.0};
+    expectConvergence(s, 3.5, 4.5);
+}
+
+TEST_F(Render, RayMarchConvergesLinearlyThroughShadows) {
+    // Between first order (ratio 2, every ray crosses a shadow edge) and second order
+    // (ratio 4, where the edges' share of the error is still small).
+    expectConvergence(occluderScene(scene::LightType::Spot), 1.6, 4.5);
+}
+
+TEST_F(Render, FinalIsSurfaceTimesTransmittancePlusScatter) {
+    const scene::Scene s = occluderScene(scene::LightType::Point);
+    render::Renderer renderer(context(), s);
+    const FloatImage finalImage =
+        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Final, 64)).image;
+    const FloatImage scatter =
+        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, 64)).image;
+    const FloatImage transmittance =
+        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Transmittance, 64)).image;
+    ASSERT_EQ(countNonFinite(finalImage), 0u);
+    size_t surfacePixels = 0;
+    for (size_t i = 0; i < finalImage.data.size(); ++i) {
+        EXPECT_GE(finalImage.data[i], scatter.data[i] - 1e-6f);
+        EXPECT_GT(transmittance.data[i], 0.0f);
+        EXPECT_LE(transmittance.data[i], 1.0f);
+        surfacePixels += finalImage.data[i] > scatter.data[i] + 1e-4f ? 1 : 0;
+    }
+    EXPECT_GT(surfacePixels, 10u) << "the lit occluder should show in the final image";
+}
+
+TEST_F(Render, GraphHoldsOnlyThePassesTheSceneNeeds) {
+    auto passes = [&](const scene::Scene& s, render::Aov aov) {
+        render::Renderer renderer(context(), s);
+        return renderer.describeGraph(smallSettings(render::Method::Raymarch, aov, 16), false);
+    };
+    const std::string point = passes(occluderScene(scene::LightType::Point), render::Aov::Final);
+    EXPECT_NE(point.find("\"shadow-map +x\""), std::string::npos) << point;
+    EXPECT_NE(point.find("\"raymarch\""), std::string::npos);
+    EXPECT_NE(point.find("\"composite\""), std::string::npos);
+
+    const std::string empty = passes(emptyScene(), render::Aov::Scatter);
+    EXPECT_EQ(empty.find("shadow-map"), std::string::npos) << empty;
+    EXPECT_EQ(empty.find("\"composite\""), std::string::npos) << "scatter AOV needs no composite";
+
+    scene::Scene dry = occluderScene(scene::LightType::Spot);
+    dry.medium.reset();
+    const std::string noMedium = passes(dry, render::Aov::Final);
+    EXPECT_EQ(noMedium.find("raymarch"), std::string::npos) << noMedium;
+}
+
+TEST_F(Render, ReferenceMatchesClosedFormWithoutOccluders) {
+    // sigma_t -> 0, isotropic, no geometry: L = sigma_s I0 gamma_end / (4 pi D sin beta).
+    scene::Scene s = emptyScene();
+    s.medium = scene::Medium{{1e-9, 1e-9, 1e-9}, {0, 0, 0}, 0.0};
+    render::Renderer renderer(context(), s);
+    render::RenderSettings settings = smallSettings(render::Method::Reference, render::Aov::Scatter, 1);
+    settings.referenceTolerance = 1e-8;
+    const FloatImage image = renderer.render(settings).image;
+    const glm::dvec3 toLight = s.light.position - s.camera.position;
+    const double distance = glm::length(toLight);
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));
+    const double tanHalf = std::tan(s.camera.yfov / 2);
+    const double aspect = double(settings.width) / settings.height;
+    double worst = 0.0;
+    for (uint32_t y = 0; y < settings.height; ++y) {
+        for (uint32_t x = 0; x < settings.width; ++x) {
+            const double nx = (x + 0.5) / settings.width * 2 - 1;
+            const double ny = 1 - (y + 0.5) / settings.height * 2;
+            const glm::dvec3 v = glm::normalize(s.camera.forward + nx * tanHalf * aspect * right +
+                                                ny * tanHalf * s.camera.up);
+            const double d = s.camera.zfar / glm::dot(v, s.camera.forward);
+            const double beta = std::acos(glm::dot(v, toLight / distance));
+            const double gammaEnd = std::atan2(d * std::sin(beta), distance - d * std::cos(beta));
+            const double expected =
+                1e-9 * s.light.intensity.x * gammaEnd / (4 * M_PI * distance * std::sin(beta));
+            worst = std::max(worst, std::abs(image.at(x, y, 0) - expected) / expected);
+        }
+    }
+    // float32 output: the comparison is as good as the image format allows.
+    EXPECT_LT(worst, 1e-6);
+}
+
+}  // namespace
+}  // namespace vs::test
