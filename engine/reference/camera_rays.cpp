@@ -25,9 +25,10 @@ namespace {
 double alongForward(const scene::Camera& camera, const glm::dvec3& direction) {
     const double c = glm::dot(direction, camera.forward);
     if (!(c > 0.0)) {
-        fail("camera ray direction ({}, {}, {}) does not point into the view (dot with "
-             "forward = {})",
-             direction.x, direction.y, direction.z, c);
+        fail(
+            "camera ray direction ({}, {}, {}) does not point into the view (dot with "
+            "forward = {})",
+            direction.x, direction.y, direction.z, c);
     }
     return c;
 }

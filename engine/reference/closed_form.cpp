@@ -82,8 +82,7 @@ glm::dvec3 directionalLitStretch(const scene::Scene& scene, const glm::dvec3& di
     return medium.sigmaS * scene.light.intensity * phase * path;
 }
 
-glm::dvec3 directionalFullyLit(const scene::Scene& scene, const glm::dvec3& dir,
-                               double distance) {
+glm::dvec3 directionalFullyLit(const scene::Scene& scene, const glm::dvec3& dir, double distance) {
     return directionalLitStretch(scene, dir, 0.0, distance);
 }
 

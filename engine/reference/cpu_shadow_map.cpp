@@ -26,8 +26,8 @@ constexpr std::array<CubeFace, 6> kCubeFaces{{
 
 }  // namespace
 
-TexelRay shadowTexelRay(const scene::LightProjection& p, uint32_t size, uint32_t face,
-                        uint32_t i, uint32_t j) {
+TexelRay shadowTexelRay(const scene::LightProjection& p, uint32_t size, uint32_t face, uint32_t i,
+                        uint32_t j) {
     if (size == 0 || i >= size || j >= size || face >= p.faces) {
         fail("shadowTexelRay: texel ({}, {}) of face {} outside a {}-face {}x{} map", i, j, face,
              p.faces, size, size);
@@ -39,8 +39,8 @@ TexelRay shadowTexelRay(const scene::LightProjection& p, uint32_t size, uint32_t
         case scene::LightType::Directional:
             return {p.origin + a * p.radius * p.right - b * p.radius * p.up, p.forward};
         case scene::LightType::Spot:
-            return {p.origin, glm::normalize(p.forward + a * p.tanHalf * p.right -
-                                             b * p.tanHalf * p.up)};
+            return {p.origin,
+                    glm::normalize(p.forward + a * p.tanHalf * p.right - b * p.tanHalf * p.up)};
         case scene::LightType::Point:
             break;
     }

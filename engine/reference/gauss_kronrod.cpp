@@ -45,15 +45,22 @@ GaussKronrodRule gaussKronrod15(const std::function<glm::dvec3(double)>& f, doub
     const glm::dvec3 fc = f(centre);
     glm::dvec3 kronrod = fc * kWgk[7];
     glm::dvec3 gauss = fc * kWg[3];
+    glm::dvec3 absolute = glm::abs(fc) * kWgk[7];
     for (int j = 0; j < 7; ++j) {
         const double dx = half * kXgk[j];
-        const glm::dvec3 sum = f(centre - dx) + f(centre + dx);
-        kronrod += kWgk[j] * sum;
+        const glm::dvec3 left = f(centre - dx);
+        const glm::dvec3 right = f(centre + dx);
+        kronrod += kWgk[j] * (left + right);
+        absolute += kWgk[j] * (glm::abs(left) + glm::abs(right));
         if (j % 2 == 1) {
-            gauss += kWg[j / 2] * sum;
+            gauss += kWg[j / 2] * (left + right);
         }
     }
-    return {kronrod * half, glm::abs(kronrod - gauss) * std::abs(half)};
+    // Where the rules agree to the last digits, rounding in the sums (and in f) is the error
+    // left: QUADPACK's floor of 50 epsilon times the integral of |f|.
+    const double w = std::abs(half);
+    const glm::dvec3 roundoff = 50.0 * std::numeric_limits<double>::epsilon() * absolute * w;
+    return {kronrod * half, glm::max(glm::abs(kronrod - gauss) * w, roundoff)};
 }
 
 QuadratureResult integrateAdaptive(const std::function<glm::dvec3(double)>& f,

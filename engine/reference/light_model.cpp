@@ -68,7 +68,7 @@ LightModel::LightModel(const scene::Scene& scene) : light_(scene.light) {
                 fail("{}: light texture {} out of range ({} textures)", scene.source,
                      *light_.texture, scene.textures.size());
             }
-            texture_ = &scene.textures[*light_.texture];
+            texture_ = scene.textures[*light_.texture];
             if (texture_->width == 0 || texture_->height == 0 ||
                 texture_->rgba.size() != size_t{4} * texture_->width * texture_->height) {
                 fail("{}: light texture '{}' has {} floats for {}x{} RGBA", scene.source,
@@ -76,12 +76,23 @@ LightModel::LightModel(const scene::Scene& scene) : light_(scene.light) {
             }
             // The projector uses the shadow map's frame, so take it from the same code.
             projection_ = scene::makeLightProjection(scene);
+            // x / z = (2u - 1) tanHalf is the plane dot(w, right - (2u - 1) tanHalf forward) = 0;
+            // y / z = (1 - 2v) tanHalf likewise with up.
+            const scene::LightProjection& p = *projection_;
+            for (uint32_t i = 0; i < texture_->width; ++i) {
+                const double u = (i + 0.5) / texture_->width;
+                kinkPlanes_.push_back(p.right - (2.0 * u - 1.0) * p.tanHalf * p.forward);
+            }
+            for (uint32_t j = 0; j < texture_->height; ++j) {
+                const double v = (j + 0.5) / texture_->height;
+                kinkPlanes_.push_back(p.up - (1.0 - 2.0 * v) * p.tanHalf * p.forward);
+            }
         }
     }
 }
 
 glm::dvec3 LightModel::projectorFactor(const glm::dvec3& w) const {
-    if (texture_ == nullptr) {
+    if (!texture_) {
         return glm::dvec3(1.0);
     }
     const scene::LightProjection& p = *projection_;

@@ -4,6 +4,7 @@
 // incident radiance. The GPU passes implement the same definitions (see README.md).
 
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -56,6 +57,11 @@ class LightModel {
     /// Direction the light travels at `x` (unit).
     glm::dvec3 travelDirection(const glm::dvec3& x) const;
 
+    /// Normals of the planes through the light where the projector's bilinear filter has a
+    /// kink (the texel centre columns u = (i + 0.5) / W and rows v = (j + 0.5) / H); empty
+    /// without a projector. A ray crossing one of them is cut there for the quadrature.
+    const std::vector<glm::dvec3>& projectorKinkPlanes() const { return kinkPlanes_; }
+
     /// Spot only: cosines of the inner and outer cone angles (the falloff's kinks).
     double cosInner() const { return cosInner_; }
     double cosOuter() const { return cosOuter_; }
@@ -64,8 +70,9 @@ class LightModel {
     scene::Light light_;
     double cosInner_ = 1.0;
     double cosOuter_ = 0.0;
-    const scene::Texture* texture_ = nullptr;  ///< spot projector, points into the scene
+    std::optional<scene::Texture> texture_;  ///< spot projector (a copy: no scene lifetime tie)
     std::optional<scene::LightProjection> projection_;  ///< frame of the projector
+    std::vector<glm::dvec3> kinkPlanes_;
 };
 
 }  // namespace vs::reference

@@ -66,8 +66,8 @@ LitSearch searchLitIntervals(const Visibility& visibility, const glm::dvec3& ori
     const auto bracketWidth = [&](double a, double b) {
         double scale = distance;
         if (lightPosition) {
-            scale = std::min({scale, glm::length(at(a) - *lightPosition),
-                              glm::length(at(b) - *lightPosition)});
+            scale = std::min(
+                {scale, glm::length(at(a) - *lightPosition), glm::length(at(b) - *lightPosition)});
         }
         const double ulps = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, b);
         return std::max(options.transitionTolerance * scale, ulps);

@@ -19,8 +19,8 @@ std::vector<Interval> mergeIntervals(std::vector<Interval> intervals, double lo,
 std::vector<Interval> complementIntervals(std::vector<Interval> covered, double lo, double hi);
 
 struct LitSearchOptions {
-    uint32_t minSamples = 8192;        ///< at least this many equal steps over the ray
-    uint32_t maxSamples = 1u << 20;    ///< never more steps than this (caps tiny hinted steps)
+    uint32_t minSamples = 8192;          ///< at least this many equal steps over the ray
+    uint32_t maxSamples = 1u << 20;      ///< never more steps than this (caps tiny hinted steps)
     double transitionTolerance = 1e-10;  ///< bracket width, relative to min(ray, light distance)
 };
 

@@ -59,9 +59,10 @@ RayIntegrator::RayIntegrator(const scene::Scene& scene, const IntegratorOptions&
     : light_(scene), options_(options) {
     if (!(options_.relativeTolerance > 0.0 || options_.absoluteTolerance > 0.0) ||
         !(options_.relativeTolerance >= 0.0) || !(options_.absoluteTolerance >= 0.0)) {
-        fail("reference integrator: tolerances relative {} absolute {} must be >= 0 and not "
-             "both 0",
-             options_.relativeTolerance, options_.absoluteTolerance);
+        fail(
+            "reference integrator: tolerances relative {} absolute {} must be >= 0 and not "
+            "both 0",
+            options_.relativeTolerance, options_.absoluteTolerance);
     }
     if (!(options_.transitionTolerance > 0.0 && options_.transitionTolerance < 1.0)) {
         fail("reference integrator: transition tolerance {} is not in (0, 1)",
@@ -140,8 +141,8 @@ RayIntegral RayIntegrator::integrate(const glm::dvec3& origin, const glm::dvec3&
         const glm::dvec3 w = (hvec + t * dir) / r;
         const double s = sStar + t;
         const double phase = henyeyGreenstein(g_, -t / r);  // cos(theta) = dot(w, -dir)
-        return sigmaS_ * glm::exp(-sigmaT_ * (s + r)) * light.intensity *
-               light_.angularFactor(w) * phase;
+        return sigmaS_ * glm::exp(-sigmaT_ * (s + r)) * light.intensity * light_.angularFactor(w) *
+               phase;
     };
     // In s, for brackets and for a ray through the light (h = 0).
     const auto integrandS = [&](double s) -> glm::dvec3 {
@@ -171,6 +172,18 @@ RayIntegral RayIntegrator::integrate(const glm::dvec3& origin, const glm::dvec3&
             std::vector<double> ts;
             addConeCrossings(light.direction, hvec, dir, h, cosOuter, ts);
             addConeCrossings(light.direction, hvec, dir, h, cosOuter + 1.0 / scale, ts);
+            // The projector's kinks, where the point is inside the cone (elsewhere the
+            // falloff is 0 and a kink does not matter).
+            for (const glm::dvec3& n : light_.projectorKinkPlanes()) {
+                const double denom = glm::dot(n, dir);
+                if (denom != 0.0) {
+                    const double t = -glm::dot(n, hvec) / denom;
+                    const glm::dvec3 p = hvec + t * dir;
+                    if (glm::dot(light.direction, p) > cosOuter * glm::length(p)) {
+                        ts.push_back(t);
+                    }
+                }
+            }
             for (const double t : ts) {
                 cuts.push_back(sStar + t);
             }
@@ -199,9 +212,8 @@ RayIntegral RayIntegrator::integrate(const glm::dvec3& origin, const glm::dvec3&
     quadrature.relativeTolerance = options_.relativeTolerance;
     quadrature.absoluteTolerance = options_.absoluteTolerance;
     quadrature.maxSubdivisions = options_.maxSubdivisions;
-    const QuadratureResult q =
-        usePhi ? integrateAdaptive(integrandPhi, pieces, quadrature)
-               : integrateAdaptive(integrandS, pieces, quadrature);
+    const QuadratureResult q = usePhi ? integrateAdaptive(integrandPhi, pieces, quadrature)
+                                      : integrateAdaptive(integrandS, pieces, quadrature);
     out.scatter = q.value;
     out.errorEstimate = q.error;
     out.evaluations = q.evaluations;
@@ -218,8 +230,8 @@ RayIntegral RayIntegrator::integrate(const glm::dvec3& origin, const glm::dvec3&
     return out;
 }
 
-RayIntegral integrateRay(const scene::Scene& scene, const glm::dvec3& origin,
-                         const glm::dvec3& dir, double distance, const Visibility& visibility,
+RayIntegral integrateRay(const scene::Scene& scene, const glm::dvec3& origin, const glm::dvec3& dir,
+                         double distance, const Visibility& visibility,
                          const IntegratorOptions& options) {
     return RayIntegrator(scene, options).integrate(origin, dir, distance, visibility);
 }

@@ -63,8 +63,8 @@ class RayIntegrator {
     double g_ = 0.0;
 };
 
-RayIntegral integrateRay(const scene::Scene& scene, const glm::dvec3& origin,
-                         const glm::dvec3& dir, double distance, const Visibility& visibility,
+RayIntegral integrateRay(const scene::Scene& scene, const glm::dvec3& origin, const glm::dvec3& dir,
+                         double distance, const Visibility& visibility,
                          const IntegratorOptions& options);
 
 }  // namespace vs::reference

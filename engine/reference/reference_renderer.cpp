@@ -47,8 +47,13 @@ ReferenceImages renderReference(const scene::Scene& scene, uint32_t width, uint3
                     const glm::dvec3 dir = cameraRayDirection(camera, width, height, x, y);
                     const double far = farPlaneDistance(camera, dir);
                     const std::optional<double> hit = distances(x, y, camera.position, dir);
+                    if (hit && std::isnan(*hit)) {
+                        fail("renderReference: surface distance of pixel ({}, {}) is NaN", x, y);
+                    }
+                    // A surface beyond the far plane would have been clipped on the GPU.
                     const double d = hit ? std::clamp(*hit, 0.0, far) : far;
-                    const RayIntegral ray = integrator.integrate(camera.position, dir, d, visibility);
+                    const RayIntegral ray =
+                        integrator.integrate(camera.position, dir, d, visibility);
                     store(images.scatter, x, y, ray.scatter);
                     store(images.transmittance, x, y, ray.transmittance);
                     store(images.errorEstimate, x, y, ray.errorEstimate);
@@ -72,13 +77,22 @@ ReferenceImages renderReference(const scene::Scene& scene, uint32_t width, uint3
     const uint32_t threadCount = std::clamp(options.threads, 1u, height);
     std::vector<std::thread> threads;
     threads.reserve(threadCount - 1);
-    for (uint32_t i = 1; i < threadCount; ++i) {
-        threads.emplace_back(worker);
+    const auto joinAll = [&threads] {
+        for (std::thread& t : threads) {
+            t.join();
+        }
+    };
+    try {
+        for (uint32_t i = 1; i < threadCount; ++i) {
+            threads.emplace_back(worker);
+        }
+    } catch (...) {
+        stop = true;  // could not start a thread: let the started ones finish, then report
+        joinAll();
+        throw;
     }
     worker();  // the calling thread works too
-    for (std::thread& t : threads) {
-        t.join();
-    }
+    joinAll();
     if (firstError) {
         std::rethrow_exception(firstError);
     }

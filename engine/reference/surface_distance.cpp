@@ -39,11 +39,11 @@ SurfaceDistance surfacesFromGeometry(std::shared_ptr<const TriangleBvh> bvh,
     if (!bvh) {
         fail("surfacesFromGeometry: no triangle BVH");
     }
-    return [bvh, camera](uint32_t, uint32_t, const glm::dvec3& origin,
-                         const glm::dvec3& direction) {
-        return bvh->closestHit(origin, direction, nearPlaneDistance(camera, direction),
-                               farPlaneDistance(camera, direction));
-    };
+    return
+        [bvh, camera](uint32_t, uint32_t, const glm::dvec3& origin, const glm::dvec3& direction) {
+            return bvh->closestHit(origin, direction, nearPlaneDistance(camera, direction),
+                                   farPlaneDistance(camera, direction));
+        };
 }
 
 }  // namespace vs::reference

@@ -115,7 +115,8 @@ uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, std::vector<glm::dvec3
     nodes_[index].lo = lo;
     nodes_[index].hi = hi;
     const glm::dvec3 extent = chi - clo;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const int axis =
+        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
     if (end - begin <= kLeafSize || depth >= kMaxDepth || !(extent[axis] > 0.0)) {
         nodes_[index].first = begin;
         nodes_[index].count = end - begin;
@@ -123,8 +124,9 @@ uint32_t TriangleBvh::build(uint32_t begin, uint32_t end, std::vector<glm::dvec3
     }
     // Median split along the longest centroid axis: balanced, so depth stays ~log2(n).
     const uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                     [&](uint32_t a, uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+    std::nth_element(
+        order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+        [&](uint32_t a, uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
     build(begin, mid, centroids, depth + 1);  // left child lands at index + 1
     const uint32_t right = build(mid, end, centroids, depth + 1);
     nodes_[index].first = right;
