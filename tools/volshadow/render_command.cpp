@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "core/atomic_write.hpp"
+#include "core/error.hpp"
 #include "image/image_io.hpp"
 #include "options.hpp"
 #include "render/renderer.hpp"
