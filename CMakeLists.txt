@@ -19,6 +19,7 @@ find_package(SPIRV-Tools REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(glm REQUIRED)
 find_package(GTest REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 # OpenImageIO's exported target names OpenCV's include folder, which Debian does not
 # install unless libopencv-dev is present; configure fails on a missing folder.

@@ -1,0 +1,38 @@
+#pragma once
+// Settings of the 1D min-max mipmap method (algorithm.md sections 4-9), shared by the CPU
+// emulation and the GPU passes. See engine/minmax/README.md for what each one trades.
+
+#include <cstdint>
+
+namespace vs::minmax {
+
+/// Largest texture side the DX9-class fragment path allows (dx9-profile.md).
+inline constexpr uint32_t kMaxTextureSide = 4096;
+/// Most SVD terms a table keeps (and the most terms == 0 may choose).
+inline constexpr uint32_t kMaxTerms = 16;
+
+struct MinmaxSettings {
+    uint32_t slices = 512;      ///< rows of the rectified map (epipolar slices), 1..4096
+    uint32_t columns = 1024;    ///< light-angle columns, 1..4096, any width
+    uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
+    double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)
+    /// SVD sampling grid (beta x gamma). 0 = choose from the phase function's |g|
+    /// (svdGridForPhase): 64 for |g| <= 0.5, 128 up to 0.8, 256 above.
+    uint32_t gridBeta = 0;
+    uint32_t gridGamma = 0;
+    uint32_t betaTableSize = 256;  ///< samples of each B_i over the frame's beta range
+    /// Radians: pixels with beta < epipoleAngle or pi - beta < epipoleAngle are ray-marched.
+    double epipoleAngle = 0.02;
+    uint32_t maxIterations = 512;  ///< traversal steps per pixel before the fallback march
+    uint32_t fallbackSteps = 64;   ///< steps of the march that finishes a bound-hit pixel
+};
+
+/// Throws vs::Error naming the command-line flag (or the field, when it has no flag) of the
+/// first setting out of range.
+void validateMinmaxSettings(const MinmaxSettings& settings);
+
+/// The default SVD grid side for Henyey-Greenstein parameter g (algorithm.md section 5: the
+/// phase peak must span several grid cells).
+uint32_t svdGridForPhase(double g);
+
+}  // namespace vs::minmax

@@ -1,0 +1,100 @@
+#pragma once
+// The separable approximation of the scattering kernel (algorithm.md sections 3, 5 and 8):
+//   Itilde(beta, gamma) = sigma_s I0 rho(beta + gamma)
+//                         * exp(-sigma_t D (sin beta + sin gamma) / sin(beta + gamma))
+//                      ~= sum_i B_i(beta) Gamma_i(gamma)          (truncated SVD, per channel)
+// and the tables the traversal reads: B_i over beta, and the prefix sums
+// P_i(gamma_j) = integral_0^gamma_j Gamma_i at the rectified map's column edges. A lit run
+// [ga, gb] of a pixel then contributes (1 / (D sin beta)) sum_i B_i(beta) (P_i(gb) - P_i(ga)).
+//
+// Texture layouts (RGBA32F, texel (x, y) at ((y * width + x) * 4), R, G, B = channels, A = 0):
+//   b:           width betaTableSize, height terms. Texel (k, i) = B_i(beta_k),
+//                beta_k = betaStart + k (betaEnd - betaStart) / (betaTableSize - 1).
+//   p:           width columns + 1, height terms. Texel (j, i) = P_i(j * columnWidth).
+//   gammaColumn: width columns, height terms. Texel (j, i) = P_i(j + 1) - P_i(j), the integral
+//                of Gamma_i over column j: what the GPU multiplies by T to build textured sums.
+//   TexturedPrefix::p: terms layers, each width columns + 1, height slices. Layer i, texel
+//                (j, r) = P_i(row r, edge j) = sum_{m < j} T(r, m) gammaColumn(m, i).
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "minmax/epipolar_setup.hpp"
+#include "minmax/minmax_settings.hpp"
+#include "scene/scene.hpp"
+
+namespace vs::minmax {
+
+struct ScatteringTables {
+    uint32_t terms = 0;  ///< N, as chosen (settings.terms or from the error target)
+    uint32_t gridBeta = 0, gridGamma = 0;  ///< the SVD grid used
+    uint32_t betaTableSize = 0;
+    uint32_t columns = 0;
+    double betaStart = 0.0, betaEnd = 0.0;  ///< beta range of the grid and of the B table
+    double gammaMax = 0.0;                  ///< gamma range of the grid: setup.columnMax
+    double columnWidth = 0.0;               ///< setup.columnWidth
+    /// Relative truncation residual sqrt(sum_{i > N} s_i^2 / sum_i s_i^2) per channel.
+    glm::dvec3 residual{0.0};
+    double maxResidual = 0.0;
+    /// Singular values of each channel's (normalised) grid, largest first.
+    std::array<std::vector<double>, 3> singularValues;
+    std::vector<float> b;            ///< see the layout above
+    std::vector<float> p;            ///< untextured prefix sums
+    std::vector<float> gammaColumn;  ///< per-column integrals of Gamma_i
+};
+
+/// Point and spot lights only (a directional light needs no tables: directional.hpp).
+ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
+                                      const MinmaxSettings& settings);
+
+/// Per-row prefix sums for a textured light (spot falloff and projector, algorithm.md 8).
+struct TexturedPrefix {
+    uint32_t terms = 0, slices = 0, columns = 0;
+    std::vector<float> p;  ///< terms layers of (columns + 1) x slices RGBA32F
+};
+
+/// `t`: the rectified light factor T, slices x columns RGBA32F (rectify_cpu.hpp). Built by
+/// sequential sums here; the GPU's log-step passes give the same sums up to float rounding.
+TexturedPrefix makeTexturedPrefix(const ScatteringTables& tables, std::span<const float> t,
+                                  uint32_t slices);
+
+/// Singular values, largest first, of the normalised kernel rho(beta + gamma)
+/// exp(-sigmaTD (sin beta + sin gamma) / sin(beta + gamma)) sampled on nb x ng points over
+/// [betaStart, betaEnd] x [0, gammaMax] (endpoints included). The part beta + gamma >= pi is
+/// filled by clamping gamma to just below pi - beta, or with zeros when !clampedFill (only to
+/// show what the clamp buys).
+std::vector<double> kernelSingularValues(double g, double sigmaTD, double betaStart, double betaEnd,
+                                         double gammaMax, uint32_t nb, uint32_t ng,
+                                         bool clampedFill = true);
+
+/// sqrt(sum_{i >= terms} s_i^2 / sum_i s_i^2) (0 for an all-zero spectrum).
+double relativeResidual(const std::vector<double>& singular, uint32_t terms);
+
+/// The kernel itself in double (sigma_s I0 rho exp(...)) for gamma in [0, pi - beta): what the
+/// tables approximate. `lightDistance` is D.
+glm::dvec3 scatteringKernel(const scene::Scene& scene, double lightDistance, double beta,
+                            double gamma);
+
+// Lookups, in float as the shaders do them. Coordinates are continuous texel coordinates
+// whose integer values are texel centres (a hardware-filtered lookup would use
+// (coordinate + 0.5) / width); the two neighbours are read and blended linearly.
+
+/// B table coordinate of beta: clamp((beta - betaStart) / (betaEnd - betaStart), 0, 1)
+/// * (betaTableSize - 1).
+float betaCoordinate(const ScatteringTables& tables, float beta);
+/// B_i at a B-table coordinate.
+glm::vec3 lookupB(const ScatteringTables& tables, uint32_t term, float coordinate);
+/// P_i at a continuous column coordinate x = gamma / columnWidth in [0, columns] (edges at
+/// integers; between edges linear).
+glm::vec3 lookupP(const ScatteringTables& tables, uint32_t term, float x);
+glm::vec3 lookupP(const TexturedPrefix& prefix, uint32_t term, uint32_t row, float x);
+
+/// sum_i B_i(beta) P_i(gamma) from the float tables (untextured): the approximation of
+/// integral_0^gamma Itilde(beta, g) dg. For tests.
+glm::dvec3 tableIntegral(const ScatteringTables& tables, double beta, double gamma);
+
+}  // namespace vs::minmax

@@ -1,0 +1,245 @@
+// The epipolar setup: settings validation, the coordinates of a ray (alpha and beta rebuild it,
+// gamma is the angle at the light), and the rows' alpha arc, the beta range and the column
+// range covering every pixel for each position of the epipole.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "core/error.hpp"
+#include "minmax/epipolar_setup.hpp"
+#include "minmax/minmax_settings.hpp"
+#include "reference/camera_rays.hpp"
+#include "support/test_scenes.hpp"
+
+namespace {
+
+using vs::minmax::EpipolarSetup;
+using vs::minmax::kPiD;
+using vs::minmax::kTwoPi;
+using vs::minmax::MinmaxSettings;
+
+void expectFlag(const MinmaxSettings& s, const std::string& flag) {
+    try {
+        vs::minmax::validateMinmaxSettings(s);
+        ADD_FAILURE() << "no error for " << flag;
+    } catch (const vs::Error& e) {
+        EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
+    }
+}
+
+TEST(MinmaxSettings, ValidationNamesTheFlag) {
+    EXPECT_NO_THROW(vs::minmax::validateMinmaxSettings(MinmaxSettings{}));
+    MinmaxSettings s;
+    s.slices = 0;
+    expectFlag(s, "--slices");
+    s = {};
+    s.slices = 4097;
+    expectFlag(s, "--slices");
+    s = {};
+    s.columns = 4096;  // columns + 1 prefix-sum texels
+    expectFlag(s, "--columns");
+    s = {};
+    s.terms = 17;
+    expectFlag(s, "--terms");
+    s = {};
+    s.terms = 0;
+    s.errorTarget = 0.0;
+    expectFlag(s, "--error-target");
+    s = {};
+    s.gridBeta = 4;
+    expectFlag(s, "--svd-grid");
+    s = {};
+    s.epipoleAngle = -0.1;
+    expectFlag(s, "--epipole-angle");
+    s = {};
+    s.maxIterations = 0;
+    expectFlag(s, "--max-iterations");
+    s = {};
+    s.betaTableSize = 1;
+    expectFlag(s, "betaTableSize");
+    s = {};
+    s.fallbackSteps = 0;
+    expectFlag(s, "fallbackSteps");
+    EXPECT_EQ(vs::minmax::svdGridForPhase(0.5), 64u);
+    EXPECT_EQ(vs::minmax::svdGridForPhase(-0.7), 128u);
+    EXPECT_EQ(vs::minmax::svdGridForPhase(0.9), 256u);
+}
+
+// A scene whose camera sits at `eye` looking along `forward` (light at (0, 0, 3)).
+vs::scene::Scene cameraScene(vs::scene::LightType type, glm::dvec3 eye, glm::dvec3 forward,
+                             glm::dvec3 upHint = {0, 0, 1}) {
+    vs::scene::Scene s = vs::test::occluderScene(type);
+    s.camera.position = eye;
+    s.camera.forward = glm::normalize(forward);
+    if (std::abs(glm::dot(s.camera.forward, glm::normalize(upHint))) > 0.99) {
+        upHint = {0, 1, 0};
+    }
+    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, upHint));
+    s.camera.up = glm::cross(right, s.camera.forward);
+    return s;
+}
+
+TEST(MinmaxSetup, CoordinatesRebuildTheRayAndGammaIsTheAngleAtTheLight) {
+    const vs::scene::Scene scene =
+        cameraScene(vs::scene::LightType::Point, {0.4, -0.2, 0.1}, {0.3, 0.2, 1.0});
+    const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, 64, 48, MinmaxSettings{});
+    const auto f = setup.frame();
+    EXPECT_NEAR(glm::length(setup.l), 1.0, 1e-12);
+    EXPECT_NEAR(glm::dot(setup.l, setup.u1), 0.0, 1e-12);
+    EXPECT_NEAR(glm::dot(setup.u1, setup.u2), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(glm::cross(setup.l, setup.u1) - setup.u2), 0.0, 1e-12);
+    EXPECT_NEAR(setup.lightDistance, glm::length(scene.light.position - scene.camera.position),
+                1e-12);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::uniform_real_distribution<double> len(0.01, 20.0);
+    for (int i = 0; i < 2000; ++i) {
+        const glm::dvec3 v = glm::normalize(glm::dvec3(n(rng), n(rng), n(rng)));
+        const double s = len(rng);
+        const auto p = vs::minmax::pixelCoordinates(f, v, s);
+        const glm::dvec3 w = vs::minmax::sliceDirection(setup, p.alpha);
+        const glm::dvec3 rebuilt = std::cos(p.beta) * setup.l + std::sin(p.beta) * w;
+        EXPECT_NEAR(glm::length(rebuilt - v), 0.0, 1e-12);
+        EXPECT_NEAR(p.beta, std::acos(std::clamp(glm::dot(v, setup.l), -1.0, 1.0)), 1e-7);
+        // gamma: the angle at the light between the direction back to the eye and the point.
+        const glm::dvec3 point = scene.camera.position + s * v;
+        const double geometric =
+            vs::minmax::angleBetween(glm::normalize(scene.camera.position - scene.light.position),
+                                     glm::normalize(point - scene.light.position));
+        EXPECT_NEAR(p.end, geometric, 1e-10);
+        // Law of sines: s = D sin(gamma) / sin(beta + gamma).
+        EXPECT_NEAR(setup.lightDistance * std::sin(p.end) / std::sin(p.beta + p.end), s, 1e-8 * s);
+        // The light ray of (alpha, gamma) from the light reaches the point.
+        const glm::dvec3 r = vs::minmax::lightRayDirection(setup, p.alpha, p.end);
+        EXPECT_NEAR(glm::length(r - glm::normalize(point - scene.light.position)), 0.0, 1e-9);
+        // Rows: a pixel's nearest row is within half a row of its alpha.
+        const double row = vs::minmax::nearestRow(f, p.row);
+        if (setup.fullCircle ||
+            std::fmod(p.alpha - setup.alphaStart + 4 * kTwoPi, kTwoPi) <= setup.alphaSpan) {
+            const double da = std::remainder(
+                p.alpha - vs::minmax::rowAlpha(setup, static_cast<uint32_t>(row)), kTwoPi);
+            EXPECT_LE(std::abs(da), 0.5 * setup.alphaSpan / setup.slices * (1 + 1e-9));
+        }
+    }
+}
+
+struct Coverage {
+    double alphaLo = 1e9, alphaHi = -1e9;  // pixel alphas relative to alphaStart
+    double betaLo = 1e9, betaHi = -1e9;
+    double endHi = 0.0;
+};
+
+// Every pixel's alpha inside the arc, beta inside [betaMin, betaMax], far-plane end inside
+// [0, columnMax].
+Coverage checkCoverage(const vs::scene::Scene& scene, uint32_t w, uint32_t h,
+                       const MinmaxSettings& settings, const EpipolarSetup& setup) {
+    Coverage c;
+    const auto f = setup.frame();
+    for (uint32_t y = 0; y < h; ++y) {
+        for (uint32_t x = 0; x < w; ++x) {
+            const glm::dvec3 v = vs::reference::cameraRayDirection(scene.camera, w, h, x, y);
+            const double d = vs::reference::farPlaneDistance(scene.camera, v);
+            const auto p = vs::minmax::pixelCoordinates(f, v, d);
+            const double rel = std::fmod(p.alpha - setup.alphaStart + 4 * kTwoPi, kTwoPi);
+            EXPECT_LE(rel, setup.alphaSpan) << x << "," << y;
+            c.alphaLo = std::min(c.alphaLo, rel);
+            c.alphaHi = std::max(c.alphaHi, rel);
+            c.betaLo = std::min(c.betaLo, p.beta);
+            c.betaHi = std::max(c.betaHi, p.beta);
+            c.endHi = std::max(c.endHi, p.end);
+            EXPECT_LE(p.end, setup.columnMax) << x << "," << y;
+        }
+    }
+    EXPECT_GE(c.betaLo, setup.betaMin - 1e-12);
+    EXPECT_LE(c.betaHi, setup.betaMax + 1e-12);
+    // Tight: the range is the pixels' range up to the padding / the sub-pixel extrema.
+    EXPECT_LT(setup.columnMax, c.endHi * 1.0011);
+    if (!setup.fullCircle) {
+        const double row = setup.alphaSpan / settings.slices;
+        EXPECT_NEAR(c.alphaLo, 0.5 * row, 0.01 * row);
+        EXPECT_NEAR(c.alphaHi, setup.alphaSpan - 0.5 * row, 0.01 * row);
+    }
+    return c;
+}
+
+TEST(MinmaxSetup, AlphaArcCoversEveryPixelForEveryEpipolePosition) {
+    MinmaxSettings settings;
+    settings.slices = 128;
+    const uint32_t w = 96, h = 72;
+    const glm::dvec3 eye{0.5, -0.3, 0.2};
+    const glm::dvec3 toLight = glm::normalize(glm::dvec3(0, 0, 3) - eye);
+    const glm::dvec3 across = glm::normalize(glm::cross(toLight, glm::dvec3(1, 0, 0)));
+    struct Case {
+        const char* name;
+        glm::dvec3 forward;
+        bool full;
+    };
+    const Case cases[] = {
+        {"on screen", toLight + 0.2 * across, true},
+        {"off screen", toLight + 1.5 * across, false},
+        {"behind: anti-epipole on screen", -toLight + 0.1 * across, true},
+        {"behind, off screen", -toLight + 1.2 * across, false},
+        {"at infinity", across, false},
+        {"at the screen edge", toLight + 0.4 * across, false},
+    };
+    for (const vs::scene::LightType type :
+         {vs::scene::LightType::Point, vs::scene::LightType::Directional}) {
+        for (const Case& c : cases) {
+            SCOPED_TRACE(std::string(c.name) +
+                         (type == vs::scene::LightType::Point ? " point" : " dir"));
+            vs::scene::Scene scene = cameraScene(type, eye, c.forward, toLight);
+            if (type == vs::scene::LightType::Directional) {
+                scene.light.direction = -toLight;
+            }
+            const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, w, h, settings);
+            if (std::string(c.name) != "at the screen edge") {
+                EXPECT_EQ(setup.fullCircle, c.full);
+            }
+            const Coverage cov = checkCoverage(scene, w, h, settings, setup);
+            if (std::string(c.name).rfind("behind", 0) == 0) {
+                EXPECT_GT(cov.betaLo, kPiD / 2);  // every visible ray points away
+                EXPECT_GT(setup.betaMin, kPiD / 2);
+            }
+            if (std::string(c.name) == "at infinity") {
+                EXPECT_NEAR(cov.betaLo + cov.betaHi, kPiD, 0.2);  // symmetric about pi / 2
+            }
+        }
+    }
+}
+
+TEST(MinmaxSetup, EpipoleJustOnAndOffTheScreenEdge) {
+    // Walk the light across the top edge of the screen: the arc grows towards 2 pi and becomes
+    // the full circle once the epipole is inside the pixel-centre rectangle.
+    MinmaxSettings settings;
+    settings.slices = 64;
+    const uint32_t w = 40, h = 30;
+    double lastSpan = 0.0;
+    for (int i = 0; i <= 8; ++i) {
+        vs::scene::Scene scene =
+            cameraScene(vs::scene::LightType::Point, {0, 0, 0}, {0, 1, 0}, {0, 0, 1});
+        const double tanHalf = std::tan(0.5 * scene.camera.yfov);
+        const double ndcY = 1.05 - 0.01 * i;  // top pixel centre at 1 - 1/30
+        scene.light.position = glm::dvec3(0.1, 1.0, ndcY * tanHalf) * 5.0;
+        const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, w, h, settings);
+        checkCoverage(scene, w, h, settings, setup);
+        EXPECT_GE(setup.alphaSpan, lastSpan - 1e-12);
+        lastSpan = setup.alphaSpan;
+        EXPECT_EQ(setup.fullCircle, ndcY <= 1.0 - 1.0 / h);
+    }
+}
+
+TEST(MinmaxSetup, EyeAtTheLightStaysFinite) {
+    vs::scene::Scene scene = vs::test::occluderScene(vs::scene::LightType::Point);
+    scene.camera.position = scene.light.position;
+    const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, 32, 24, MinmaxSettings{});
+    EXPECT_GT(setup.lightDistance, 0.0);
+    EXPECT_LT(setup.lightDistance, 1e-4);
+    EXPECT_TRUE(std::isfinite(setup.columnMax));
+    EXPECT_GT(setup.columnMax, 0.0);
+    EXPECT_NEAR(glm::length(setup.l), 1.0, 1e-12);
+}
+
+}  // namespace
