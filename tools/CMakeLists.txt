@@ -1,1 +1,2 @@
 add_subdirectory(volshadow)
+add_subdirectory(scenegen)
