@@ -20,6 +20,7 @@ find_package(OpenImageIO REQUIRED)
 find_package(glm REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(TinyGLTF REQUIRED)
 
 # OpenImageIO's exported target names OpenCV's include folder, which Debian does not
 # install unless libopencv-dev is present; configure fails on a missing folder.
@@ -46,9 +47,10 @@ endif()
 
 include(cmake/Shaders.cmake)
 
+# Before any add_subdirectory: tests registered under tools/ must be seen by ctest.
+enable_testing()
+
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(tools)
-
-enable_testing()
 add_subdirectory(tests)
