@@ -67,3 +67,11 @@ set_tests_properties(gpu.validation_message_fails_the_run PROPERTIES
   WILL_FAIL TRUE LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
 
 
+
+add_subdirectory(fuzz)
+
+# The binary as a user meets it: exit codes, messages, no output after a failure.
+add_test(NAME cli.volshadow
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:volshadow>
+          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
+set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
