@@ -48,16 +48,26 @@ constexpr double kReferenceBound = 2e-3;
 
 const ImageCase kCases[] = {
     {"colonnade.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"colonnade.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
     {"colonnade.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
-    {"colonnade.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 96, 72, kReferenceBound},
+    {"colonnade.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
     {"window_room.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
-    {"window_room.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 96, 72, kReferenceBound},
+    {"window_room.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"window_room.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
+    {"window_room.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
     {"projector.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
-    {"projector.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 96, 72, kReferenceBound},
+    {"projector.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"projector.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
+    {"projector.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
     {"canopy.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
-    {"canopy.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 96, 72, kReferenceBound},
+    {"canopy.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"canopy.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
+    {"canopy.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
     {"unshadowed.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
-    {"unshadowed.gltf", render::Method::Reference, render::Aov::Transmittance, fg::PassForm::Fragment, 96, 72, kReferenceBound},
+    {"unshadowed.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"unshadowed.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
+    {"unshadowed.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
+    {"unshadowed.gltf", render::Method::Reference, render::Aov::Transmittance, fg::PassForm::Fragment, 128, 96, kReferenceBound},
 };
 
 class ImageTest : public GpuTest, public ::testing::WithParamInterface<ImageCase> {};
