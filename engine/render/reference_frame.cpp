@@ -1,5 +1,6 @@
 #include "render/reference_frame.hpp"
 
+#include "reference/geometric_visibility.hpp"
 #include "reference/reference_renderer.hpp"
 #include "reference/surface_distance.hpp"
 #include "reference/visibility.hpp"
@@ -17,11 +18,17 @@ FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& pro
         const float d = in.surfaceDistance.at(i);
         distances.data[i] = d > 0.0f ? d : -1.0f;
     }
-    const reference::SurfaceDistance surfaces =
+    reference::SurfaceDistance surfaces =
         reference::surfacesFromDistanceMap(std::move(distances), in.scene.camera);
 
     std::unique_ptr<reference::Visibility> visibility;
-    if (in.shadowMap.empty()) {
+    if (in.settings.referenceExact) {
+        // Independent of every GPU pass: exact first hits and exact shadows.
+        auto bvh = std::make_shared<const reference::TriangleBvh>(
+            reference::TriangleBvh::fromScene(in.scene));
+        surfaces = reference::surfacesFromGeometry(bvh, in.scene.camera);
+        visibility = std::make_unique<reference::GeometricVisibility>(in.scene.light, bvh);
+    } else if (in.shadowMap.empty()) {
         visibility = std::make_unique<reference::AlwaysLit>();
     } else {
         visibility = std::make_unique<reference::ShadowMapVisibility>(

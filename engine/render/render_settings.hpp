@@ -23,6 +23,9 @@ struct RenderSettings {
     fg::PassForm path = fg::PassForm::Fragment;  ///< form of the scattering pass
     Aov aov = Aov::Final;
     double referenceTolerance = 1e-4;  ///< relative tolerance of the CPU reference per ray
+    /// The CPU reference's visibility and ray ends: the GPU's shadow map and surface
+    /// distances (false), or exact ray-triangle geometry (true, "--reference-visibility exact").
+    bool referenceExact = false;
 };
 
 /// Checks ranges; throws vs::Error naming the setting (as its command-line flag).

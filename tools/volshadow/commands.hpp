@@ -13,6 +13,7 @@ using RunFn = std::function<int()>;
 RunFn addRenderCommand(CLI::App& app);
 RunFn addGraphCommand(CLI::App& app);
 RunFn addShadersCommand(CLI::App& app);
+RunFn addCompareCommand(CLI::App& app);
 
 /// Exit codes, documented in --help and docs/cli.md.
 inline constexpr int kExitOk = 0;

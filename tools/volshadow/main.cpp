@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     const vs::cli::RunFn render = vs::cli::addRenderCommand(app);
     const vs::cli::RunFn graph = vs::cli::addGraphCommand(app);
     const vs::cli::RunFn shaders = vs::cli::addShadersCommand(app);
+    const vs::cli::RunFn compare = vs::cli::addCompareCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
         }
         if (app.got_subcommand("graph")) {
             return graph();
+        }
+        if (app.got_subcommand("compare")) {
+            return compare();
         }
         return shaders();
     } catch (const vs::Error& e) {

@@ -56,6 +56,13 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command.add_option("--tolerance", o.settings.referenceTolerance,
                        "relative tolerance per ray of --method reference")
         ->capture_default_str();
+    command.add_option("--reference-visibility", o.referenceVisibility,
+                       "what --method reference tests visibility and ray ends against: "
+                       "shadow-map (the GPU's shadow map and camera distances, isolating the "
+                       "integration error) or exact (ray-triangle geometry, independent of "
+                       "every GPU pass)")
+        ->check(CLI::IsMember({"shadow-map", "exact"}))
+        ->capture_default_str();
     command.add_option("--device", o.context.device,
                        "Vulkan device by index or name substring (default lavapipe; also "
                        "VOLSHADOW_DEVICE)");
@@ -103,6 +110,7 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
     s.aov = o.aov == "scatter"         ? render::Aov::Scatter
             : o.aov == "transmittance" ? render::Aov::Transmittance
                                        : render::Aov::Final;
+    s.referenceExact = o.referenceVisibility == "exact";
     render::validateSettings(s);
     return s;
 }

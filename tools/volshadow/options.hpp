@@ -21,6 +21,7 @@ struct CommonOptions {
     std::string method = "raymarch";
     std::string path = "fragment";
     std::string aov = "final";
+    std::string referenceVisibility = "shadow-map";
     render::RenderSettings settings;
     vk::ContextOptions context;
 
