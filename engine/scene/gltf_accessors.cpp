@@ -179,8 +179,8 @@ double component(const Layout& layout, std::size_t element, int c) {
 
 }  // namespace
 
-uint64_t accessorCount(const Context& ctx, int accessor, std::string_view usage) {
-    return accessorAt(ctx, accessor, usage).count;
+uint64_t accessorCount(const Context& ctx, int accessor, AccessorUse use, std::string_view usage) {
+    return checkedLayout(ctx, accessor, use, usage).count;
 }
 
 std::vector<glm::dvec3> readVec3(const Context& ctx, int accessor, AccessorUse use,

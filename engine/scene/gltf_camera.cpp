@@ -47,7 +47,8 @@ Camera extractCamera(const Context& ctx, const std::vector<NodeInstance>& instan
                 instance.node, index);
         }
         if (type != "perspective") {
-            ctx.fail("cameras[{}].type = \"{}\": must be \"perspective\"", index, type);
+            ctx.fail("cameras[{}].type = {}: must be \"perspective\"", index,
+                     quoteForMessage(type));
         }
         if (!chosen) {
             chosen = &instance;

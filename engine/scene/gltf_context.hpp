@@ -55,6 +55,9 @@ struct Context {
     }
 };
 
+/// File-provided text for a message: control bytes escaped, long text cut, in double quotes.
+std::string quoteForMessage(std::string_view text);
+
 /// The key under which a path is looked up in Context::allowedFiles.
 std::string fileKey(const std::filesystem::path& path);
 
@@ -151,7 +154,8 @@ std::vector<glm::dvec3> readVec3(const Context& ctx, int accessor, AccessorUse u
                                  std::string_view usage);
 std::vector<glm::dvec2> readTexcoords(const Context& ctx, int accessor, std::string_view usage);
 std::vector<uint32_t> readIndices(const Context& ctx, int accessor, std::string_view usage);
-/// The element count of an accessor, with only its index checked (for caps before reading).
-uint64_t accessorCount(const Context& ctx, int accessor, std::string_view usage);
+/// The element count of an accessor after the same checks as a read, without reading (so that
+/// caps can be applied before anything is allocated).
+uint64_t accessorCount(const Context& ctx, int accessor, AccessorUse use, std::string_view usage);
 
 }  // namespace vs::scene::gltf

@@ -36,7 +36,9 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     Context& ctx = contextOf(user);
     const auto allowed = ctx.allowedFiles.find(fileKey(path));
     if (allowed == ctx.allowedFiles.end()) {
-        *err = "not a file this scene may read";
+        if (err) {
+            *err = "not a file this scene may read";
+        }
         return false;
     }
     const AllowedFile& file = allowed->second;
@@ -45,7 +47,9 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     if (ec || size != file.bytes) {
         record(ctx, fmt::format("{}: \"{}\" changed while loading ({} bytes, was {})", file.field,
                                 path, ec ? 0 : size, file.bytes));
-        *err = ctx.callbackProblem;
+        if (err) {
+            *err = ctx.callbackProblem;
+        }
         return false;
     }
     std::ifstream in(path, std::ios::binary);
@@ -53,7 +57,9 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
     if (!in || static_cast<uint64_t>(in.gcount()) != size) {
         record(ctx, fmt::format("{}: cannot read \"{}\"", file.field, path));
-        *err = ctx.callbackProblem;
+        if (err) {
+            *err = ctx.callbackProblem;
+        }
         return false;
     }
     return true;
@@ -61,7 +67,9 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
 
 bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&,
                     void*) {
-    *err = "the scene loader never writes files";
+    if (err) {
+        *err = "the scene loader never writes files";
+    }
     return false;
 }
 
@@ -79,7 +87,9 @@ bool loadImage(tinygltf::Image* image, int imageIndex, std::string* err, std::st
     const std::string field = fmt::format("images[{}]", imageIndex);
     auto refuse = [&](std::string problem) {
         record(ctx, field + ": " + problem);
-        *err += ctx.callbackProblem + "\n";
+        if (err) {
+            *err += ctx.callbackProblem + "\n";
+        }
         return false;
     };
     if (bytes == nullptr || size <= 0) {

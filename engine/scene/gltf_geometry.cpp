@@ -85,10 +85,12 @@ class Flattener {
         const uint32_t material = materialOf(prim, field, uvAccessor >= 0);
 
         // Caps first, from counts alone, so that a huge claimed count allocates nothing.
-        const uint64_t positionCount = accessorCount(ctx_, positionAccessor, field);
-        const uint64_t indexCount = prim.indices >= 0
-                                        ? accessorCount(ctx_, prim.indices, field + ".indices")
-                                        : positionCount;
+        const uint64_t positionCount =
+            accessorCount(ctx_, positionAccessor, AccessorUse::Position, field + ".attributes");
+        const uint64_t indexCount =
+            prim.indices >= 0
+                ? accessorCount(ctx_, prim.indices, AccessorUse::Indices, field + ".indices")
+                : positionCount;
         if (indexCount % 3 != 0) {
             ctx_.fail("{}: {} {} is not a whole number of triangles", field, indexCount,
                       prim.indices >= 0 ? "indices" : "vertices");

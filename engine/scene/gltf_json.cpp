@@ -41,6 +41,7 @@ class PathTracker : public nlohmann::json_sax<Json> {
     }
 
     const std::string& problem() const { return problem_; }
+    bool limitHit() const { return limitHit_; }
 
     std::string path() const {
         std::string out;
@@ -77,6 +78,7 @@ class PathTracker : public nlohmann::json_sax<Json> {
             problem_ =
                 fmt::format("more than {} JSON values, above the limit (LoadLimits::maxJsonValues)",
                             maxValues_);
+            limitHit_ = true;
             return false;
         }
         return true;
@@ -102,6 +104,7 @@ class PathTracker : public nlohmann::json_sax<Json> {
         }
         if (frames_.size() >= kMaxDepth) {
             problem_ = fmt::format("nesting deeper than {} levels", kMaxDepth);
+            limitHit_ = true;
             return false;
         }
         frames_.push_back(Frame{array, 0, {}});
@@ -118,6 +121,7 @@ class PathTracker : public nlohmann::json_sax<Json> {
     uint64_t values_ = 0;
     std::vector<Frame> frames_;
     std::string problem_;
+    bool limitHit_ = false;
 };
 
 }  // namespace
@@ -127,7 +131,7 @@ Json parseJson(const Context& ctx, std::span<const std::byte> text) {
     const auto* last = first + text.size();
     PathTracker tracker(ctx.limits.maxJsonValues);
     if (!Json::sax_parse(first, last, &tracker)) {
-        ctx.fail("malformed JSON at {}: {}", tracker.path(),
+        ctx.fail("{} at {}: {}", tracker.limitHit() ? "JSON" : "malformed JSON", tracker.path(),
                  tracker.problem().empty() ? std::string("parse failed") : tracker.problem());
     }
     // The SAX pass accepted exactly this text, so the tree parse cannot fail on syntax.
@@ -136,6 +140,21 @@ Json parseJson(const Context& ctx, std::span<const std::byte> text) {
         ctx.fail("the document root must be a JSON object");
     }
     return doc;
+}
+
+std::string quoteForMessage(std::string_view text) {
+    constexpr std::size_t kMaxShown = 120;
+    std::string out = "\"";
+    for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7F || c == '"' || c == '\\') {
+            out += fmt::format("\\x{:02x}", c);
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    out += text.size() > kMaxShown ? "\"..." : "\"";
+    return out;
 }
 
 const Json* member(const Json& obj, std::string_view key) {

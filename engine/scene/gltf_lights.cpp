@@ -74,19 +74,8 @@ LightType lightType(const Context& ctx, const Json& definition, const std::strin
         }
     }
     ctx.fail("{}.type = {}: must be \"point\", \"spot\" or \"directional\"", field,
-             type->is_string() ? type->get<std::string>() : std::string(type->type_name()));
-}
-
-const char* typeName(LightType type) {
-    switch (type) {
-        case LightType::Point:
-            return "point";
-        case LightType::Spot:
-            return "spot";
-        case LightType::Directional:
-            return "directional";
-    }
-    return "unknown";
+             type->is_string() ? quoteForMessage(type->get_ref<const std::string&>())
+                               : std::string(type->type_name()));
 }
 
 Light readLight(const Context& ctx, const Json& definition, const std::string& field) {
@@ -111,8 +100,10 @@ Light readLight(const Context& ctx, const Json& definition, const std::string& f
     if (light.type == LightType::Spot) {
         const std::string spotField = field + ".spot";
         const Json* spotValue = member(definition, "spot");
-        const Json empty = Json::object();
-        const Json& spot = spotValue ? object(ctx, *spotValue, spotField) : empty;
+        if (!spotValue) {
+            ctx.fail("{}: missing (required for spot lights)", spotField);
+        }
+        const Json& spot = object(ctx, *spotValue, spotField);
         light.innerConeAngle = optionalNumber(ctx, spot, "innerConeAngle", spotField, 0.0);
         light.outerConeAngle =
             optionalNumber(ctx, spot, "outerConeAngle", spotField, std::numbers::pi / 4);
@@ -131,7 +122,7 @@ void attachProjector(Context& ctx, int node, Scene& scene) {
     const std::string field = fmt::format("nodes[{}].extensions.{}", node, kLightTextureExtension);
     if (scene.light.type != LightType::Spot) {
         ctx.fail("{}: only spot lights take a projector texture (this light is {})", field,
-                 typeName(scene.light.type));
+                 toString(scene.light.type));
     }
     object(ctx, *reference, field);
     const Json* textureValue = member(*reference, "texture");
@@ -169,7 +160,7 @@ void extractLight(Context& ctx, const std::vector<NodeInstance>& instances, Scen
             ctx.fail(
                 "nodes[{}]: its world transform has a zero scale, so the {} light's "
                 "direction is degenerate",
-                instance.node, typeName(scene.light.type));
+                instance.node, toString(scene.light.type));
         }
         attachProjector(ctx, instance.node, scene);
         return;

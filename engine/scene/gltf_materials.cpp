@@ -91,16 +91,21 @@ void extractMaterials(Context& ctx, Scene& scene) {
         const auto& pbr = ctx.model.materials[i].pbrMetallicRoughness;
         const std::string field = fmt::format("materials[{}].pbrMetallicRoughness", i);
         Material material;
-        if (pbr.baseColorFactor.size() != 4) {
-            ctx.fail("{}.baseColorFactor: has {} numbers, needs 4", field,
-                     pbr.baseColorFactor.size());
-        }
-        for (std::size_t c = 0; c < 4; ++c) {
-            const double v = pbr.baseColorFactor[c];
-            if (!std::isfinite(v) || v < 0.0 || v > 1.0) {
-                ctx.fail("{}.baseColorFactor[{}] = {}: must be in [0, 1]", field, c, v);
+        // From our parse of the JSON: tinygltf keeps its default when the factor is mistyped.
+        const Json* materials = member(ctx.json, "materials");
+        const Json* pbrJson = member((*materials)[i], "pbrMetallicRoughness");
+        if (const Json* factor = pbrJson ? member(*pbrJson, "baseColorFactor") : nullptr) {
+            if (!factor->is_array() || factor->size() != 4) {
+                ctx.fail("{}.baseColorFactor: must be an array of 4 numbers", field);
             }
-            material.baseColor[static_cast<int>(c)] = static_cast<float>(v);
+            for (std::size_t c = 0; c < 4; ++c) {
+                const std::string component = fmt::format("{}.baseColorFactor[{}]", field, c);
+                const double v = number(ctx, (*factor)[c], component);
+                if (v < 0.0 || v > 1.0) {
+                    ctx.fail("{} = {}: must be in [0, 1]", component, v);
+                }
+                material.baseColor[static_cast<int>(c)] = static_cast<float>(v);
+            }
         }
         const auto& info = pbr.baseColorTexture;
         if (info.index >= 0) {

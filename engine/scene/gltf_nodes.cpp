@@ -25,33 +25,39 @@ bool finiteMatrix(const glm::dmat4& m) {
     return true;
 }
 
-void checkNumbers(const Context& ctx, const std::vector<double>& values, std::size_t expected,
-                  int node, std::string_view property) {
-    if (values.empty()) {
-        return;
+/// A node's transform property, read from our parse of the JSON: tinygltf 2.7 drops
+/// translation/rotation/scale when a matrix is present, and an array whose first element is
+/// not a number as if it were absent; both must be refused, not guessed at.
+std::vector<double> transformNumbers(const Context& ctx, const Json& node, int index,
+                                     std::string_view property, std::size_t expected) {
+    const Json* value = member(node, property);
+    if (!value) {
+        return {};
     }
-    if (values.size() != expected) {
-        ctx.fail("nodes[{}].{}: has {} numbers, needs {}", node, property, values.size(), expected);
+    const std::string field = fmt::format("nodes[{}].{}", index, property);
+    if (!value->is_array() || value->size() != expected) {
+        ctx.fail("{}: must be an array of {} numbers", field, expected);
     }
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        if (!std::isfinite(values[i])) {
-            ctx.fail("nodes[{}].{}[{}]: must be finite", node, property, i);
-        }
+    std::vector<double> out(expected);
+    for (std::size_t i = 0; i < expected; ++i) {
+        out[i] = number(ctx, (*value)[i], fmt::format("{}[{}]", field, i));
     }
+    return out;
 }
 
 glm::dmat4 localTransform(const Context& ctx, int index) {
-    const tinygltf::Node& node = ctx.model.nodes[static_cast<std::size_t>(index)];
-    checkNumbers(ctx, node.matrix, 16, index, "matrix");
-    checkNumbers(ctx, node.translation, 3, index, "translation");
-    checkNumbers(ctx, node.rotation, 4, index, "rotation");
-    checkNumbers(ctx, node.scale, 3, index, "scale");
+    const Json* nodes = member(ctx.json, "nodes");
+    const Json& node = (*nodes)[static_cast<std::size_t>(index)];  // tinygltf parsed the same
+    const auto matrix = transformNumbers(ctx, node, index, "matrix", 16);
+    const auto translation = transformNumbers(ctx, node, index, "translation", 3);
+    const auto rotation = transformNumbers(ctx, node, index, "rotation", 4);
+    const auto scale = transformNumbers(ctx, node, index, "scale", 3);
 
-    if (!node.matrix.empty()) {
-        if (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty()) {
+    if (!matrix.empty()) {
+        if (!translation.empty() || !rotation.empty() || !scale.empty()) {
             ctx.fail("nodes[{}]: has both matrix and translation/rotation/scale", index);
         }
-        const glm::dmat4 m = glm::make_mat4(node.matrix.data());  // glTF is column-major too
+        const glm::dmat4 m = glm::make_mat4(matrix.data());  // glTF is column-major too
         if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0) {
             ctx.fail("nodes[{}].matrix: not an affine transform (its last row must be 0 0 0 1)",
                      index);
@@ -60,23 +66,22 @@ glm::dmat4 localTransform(const Context& ctx, int index) {
     }
 
     glm::dmat4 m(1.0);
-    if (!node.translation.empty()) {
-        m[3] = glm::dvec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
+    if (!translation.empty()) {
+        m[3] = glm::dvec4(translation[0], translation[1], translation[2], 1.0);
     }
-    if (!node.rotation.empty()) {
+    if (!rotation.empty()) {
         // glTF stores x, y, z, w; glm::dquat's constructor takes w first.
-        glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        const glm::dquat q(rotation[3], rotation[0], rotation[1], rotation[2]);
         const double length = glm::length(q);
-        if (!(length > 0.0)) {
+        if (!(length > 0.0) || !std::isfinite(length)) {
             ctx.fail("nodes[{}].rotation: zero-length quaternion", index);
         }
         // Exporters write unit quaternions rounded to float; normalise the rounding away.
         m = m * glm::dmat4(glm::mat3_cast(q / length));
     }
-    if (!node.scale.empty()) {
-        m = m *
-            glm::dmat4(glm::dmat3(glm::dvec3(node.scale[0], 0, 0), glm::dvec3(0, node.scale[1], 0),
-                                  glm::dvec3(0, 0, node.scale[2])));
+    if (!scale.empty()) {
+        m = m * glm::dmat4(glm::dmat3(glm::dvec3(scale[0], 0, 0), glm::dvec3(0, scale[1], 0),
+                                      glm::dvec3(0, 0, scale[2])));
     }
     return m;
 }

@@ -101,22 +101,23 @@ ResolvedUri resolveUri(const Context& ctx, const Json& uriValue, std::string_vie
 
     const std::string decoded = urlDecode(raw);
     if (auto problem = externalUriProblem(raw, decoded)) {
-        ctx.fail("{} = \"{}\": {}", field, raw, *problem);
+        ctx.fail("{} = {}: {}", field, quoteForMessage(raw), *problem);
     }
     if (ctx.baseDir.empty()) {
         ctx.fail(
-            "{} = \"{}\": external files cannot be resolved: the scene was loaded from "
-            "memory without a base directory",
-            field, raw);
+            "{} = {}: external files cannot be resolved: the scene was loaded from memory "
+            "without a base directory",
+            field, quoteForMessage(raw));
     }
     const std::filesystem::path path = ctx.baseDir / decoded;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
-        ctx.fail("{} = \"{}\": file not found in {}", field, raw, ctx.baseDir.string());
+        ctx.fail("{} = {}: file not found in {}", field, quoteForMessage(raw),
+                 ctx.baseDir.string());
     }
     const uint64_t bytes = std::filesystem::file_size(path, ec);
     if (ec) {
-        ctx.fail("{} = \"{}\": cannot read its size: {}", field, raw, ec.message());
+        ctx.fail("{} = {}: cannot read its size: {}", field, quoteForMessage(raw), ec.message());
     }
     return ResolvedUri{false, bytes, fileKey(path)};
 }
@@ -177,7 +178,7 @@ std::vector<uint64_t> scanBuffers(Context& ctx, bool glb, std::optional<uint64_t
             ctx.fail("{}.byteLength = {}: {} holds {} bytes (truncated or mismatched buffer)",
                      field, length,
                      resolved.dataUri ? std::string("its data: URI")
-                                      : fmt::format("\"{}\"", uri->get<std::string>()),
+                                      : quoteForMessage(uri->get_ref<const std::string&>()),
                      resolved.bytes);
         }
         if (!resolved.dataUri) {

@@ -13,18 +13,6 @@ namespace vs::scene {
 
 namespace {
 
-const char* typeName(LightType type) {
-    switch (type) {
-        case LightType::Point:
-            return "point";
-        case LightType::Spot:
-            return "spot";
-        case LightType::Directional:
-            return "directional";
-    }
-    return "unknown";
-}
-
 std::string flag(std::string_view name, double value) {
     return fmt::format("{} {}", name, value);
 }
@@ -131,7 +119,7 @@ void applyLight(const Scene& scene, const SceneOverrides& o, Light& light) {
         if (light.type != LightType::Spot) {
             refuse(scene, text,
                    fmt::format("only spot lights have cone angles (this light is {})",
-                               typeName(light.type)));
+                               toString(light.type)));
         }
         const double inner = o.spotInner.value_or(light.innerConeAngle);
         const double outer = o.spotOuter.value_or(light.outerConeAngle);
