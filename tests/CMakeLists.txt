@@ -58,13 +58,20 @@ gtest_discover_tests(volshadow_image_tests
   PROPERTIES LABELS "gpu;image" ENVIRONMENT "${gpu_env}" TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
-# The harness itself must fail a run that produced a validation message: this test makes one
-# on purpose and is expected to fail.
-add_test(NAME gpu.validation_message_fails_the_run
-  COMMAND volshadow_gpu_tests --gtest_also_run_disabled_tests
-          --gtest_filter=ValidationHarness.DISABLED_DeliberateErrorFailsTheTest)
+# The harness itself must fail a run that produced a validation message: this binary makes
+# one on purpose and its ctest is expected to fail.
+add_executable(volshadow_validation_canary
+  "${CMAKE_CURRENT_SOURCE_DIR}/canary/deliberate_error_test.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/gpu/provoke.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
+target_link_libraries(volshadow_validation_canary PRIVATE
+  volshadow_engine volshadow_test_support GTest::gtest volshadow_warnings)
+add_test(NAME gpu.validation_message_fails_the_run COMMAND volshadow_validation_canary)
+# Passes only when the fixture reported the hazard as a failure of that very test (a crash or
+# a missing device would fail differently and not match).
 set_tests_properties(gpu.validation_message_fails_the_run PROPERTIES
-  WILL_FAIL TRUE LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
+  PASS_REGULAR_EXPRESSION
+    "validation message: \\[SYNC-HAZARD-WRITE-AFTER-WRITE\\].*\\[  FAILED  \\] DeliberateError\\.SyncHazardFailsTheTest"
+  LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
 
 
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "minmax/epipolar_setup.hpp"
@@ -108,11 +109,17 @@ TEST(MinmaxTables, ResidualFallsWithTerms) {
 
 TEST(MinmaxTables, ConstantKernelIsRankOneWithTheClampedFill) {
     // sigma_t = 0, g = 0: the kernel is 1 / (4 pi) wherever it is defined.
-    const std::vector<double> clamped =
-        vs::minmax::kernelSingularValues(0.0, 0.0, 0.1, 2.5, 2.9, 64, 64, true);
+    vs::minmax::KernelGrid grid;
+    grid.betaStart = 0.1;
+    grid.betaEnd = 2.5;
+    grid.gammaMax = 2.9;
+    const std::vector<double> clamped = vs::minmax::kernelSingularValues(grid);
     EXPECT_LT(vs::minmax::relativeResidual(clamped, 1), 1e-12);
-    const std::vector<double> zeros =
-        vs::minmax::kernelSingularValues(0.0, 0.0, 0.1, 2.5, 2.9, 64, 64, false);
+    grid.reach = 4.0;
+    EXPECT_LT(vs::minmax::relativeResidual(vs::minmax::kernelSingularValues(grid), 1), 1e-12);
+    grid.reach = std::numeric_limits<double>::infinity();
+    grid.clampedFill = false;
+    const std::vector<double> zeros = vs::minmax::kernelSingularValues(grid);
     EXPECT_GT(vs::minmax::relativeResidual(zeros, 1), 1e-2);
     EXPECT_GT(vs::minmax::relativeResidual(zeros, 4), 1e-3);
     // Through the table builder: a medium that only scatters a vanishing amount.
