@@ -263,10 +263,10 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
             best = std::max(best, endAt(x, y));
         }
     }
+    s.farDistanceMax = reference::farPlaneDistance(camera, rayAtNdc(basis, basis.ndcX, basis.ndcY));
     double bound = 0.0;
     if (s.directional) {
-        const glm::dvec3 corner = rayAtNdc(basis, basis.ndcX, basis.ndcY);
-        bound = reference::farPlaneDistance(camera, corner);
+        bound = s.farDistanceMax;
     } else {
         bound = kPiD - s.betaMin;
     }

@@ -58,6 +58,8 @@ struct EpipolarSetup {
     /// can have (far-plane length), so columns j cover [j, j+1) * columnWidth.
     double columnMax = 1.0;
     double columnWidth = 1.0;
+    /// The longest camera ray: the far-plane distance of the corner pixels' rays.
+    double farDistanceMax = 1.0;
     double epipoleAngle = 0.0;  ///< copied from the settings
 
     EpipolarFrame<double> frame() const;

@@ -40,6 +40,9 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (!(s.epipoleAngle >= 0.0 && s.epipoleAngle < 0.5)) {
         fail("--epipole-angle {} is not in [0, 0.5) radians", s.epipoleAngle);
     }
+    if (!(s.minRaySpan >= 0.0 && s.minRaySpan < 1.0)) {
+        fail("MinmaxSettings::minRaySpan {} is not in [0, 1)", s.minRaySpan);
+    }
     if (s.maxIterations < 1 || s.maxIterations > 65536) {
         fail("--max-iterations {} is not in [1, 65536]", s.maxIterations);
     }

@@ -23,6 +23,11 @@ struct MinmaxSettings {
     uint32_t betaTableSize = 256;  ///< samples of each B_i over the frame's beta range
     /// Radians: pixels with beta < epipoleAngle or pi - beta < epipoleAngle are ray-marched.
     double epipoleAngle = 0.02;
+    /// Pixels whose ray, if it ran to the far plane, would end before minRaySpan * columnMax
+    /// (gamma_end or h_end) are ray-marched too: near the anti-epipole of a point or spot
+    /// light the whole ray is squeezed into a sliver of the tables' gamma range, and near a
+    /// directional light's epipole it crosses only a few columns (README: "Near the epipole").
+    double minRaySpan = 0.0625;
     uint32_t maxIterations = 512;  ///< traversal steps per pixel before the fallback march
     uint32_t fallbackSteps = 64;   ///< steps of the march that finishes a bound-hit pixel
 };

@@ -21,24 +21,24 @@ struct ChannelSvd {
     std::vector<double> singular;
 };
 
-// rho(beta + gamma) exp(-sigma_t D (sin beta + sin gamma) / sin(beta + gamma)) with gamma
-// clamped to just below pi - beta (algorithm.md 5): the clamp keeps the fill smooth, so that
-// it does not raise the rank (at sigma_t = 0 and g = 0 the grid is exactly rank 1).
-double normalisedKernel(double g, double sigmaTD, double beta, double gamma,
-                        bool clampedFill = true) {
-    if (!clampedFill && beta + gamma >= reference::kPi) {
+// The grid's value at (beta, gamma) (see KernelGrid for the fill).
+double normalisedKernel(const KernelGrid& k, double beta, double gamma) {
+    if (!k.clampedFill && beta + gamma >= reference::kPi) {
         return 0.0;
     }
-    const double limit = (reference::kPi - beta) * (1.0 - 1e-6);
+    double limit = (reference::kPi - beta) * (1.0 - 1e-6);
+    if (std::isfinite(k.reach)) {
+        limit =
+            std::min(limit, std::atan2(k.reach * std::sin(beta), 1.0 - k.reach * std::cos(beta)));
+    }
     const double gc = std::min(gamma, std::max(limit, 0.0));
     const double theta = beta + gc;
-    const double phase = reference::henyeyGreenstein(g, std::cos(theta));
-    if (sigmaTD == 0.0) {
+    const double phase = reference::henyeyGreenstein(k.g, std::cos(theta));
+    if (k.sigmaTD == 0.0) {
         return phase;
     }
     // (sin beta + sin gamma) / sin(beta + gamma) is (s + d_l) / D; it tends to 1 at the eye
-    // (beta, gamma -> 0) and grows without bound as theta -> pi (a ray that never meets the
-    // light ray: nothing arrives).
+    // (beta, gamma -> 0) and grows without bound as theta -> pi.
     const double st = std::sin(theta);
     double ratio = 1.0;
     if (theta > 1e-12) {
@@ -47,17 +47,16 @@ double normalisedKernel(double g, double sigmaTD, double beta, double gamma,
         }
         ratio = (std::sin(beta) + std::sin(gc)) / st;
     }
-    return phase * std::exp(-sigmaTD * ratio);
+    return phase * std::exp(-k.sigmaTD * ratio);
 }
 
-ChannelSvd decompose(double g, double sigmaTD, double betaStart, double betaEnd, double gammaMax,
-                     uint32_t nb, uint32_t ng, bool clampedFill = true) {
+ChannelSvd decompose(const KernelGrid& k) {
+    const uint32_t nb = k.gridBeta, ng = k.gridGamma;
     Eigen::MatrixXd m(nb, ng);
-    for (uint32_t k = 0; k < nb; ++k) {
-        const double beta = betaStart + (betaEnd - betaStart) * k / double(nb - 1);
+    for (uint32_t i = 0; i < nb; ++i) {
+        const double beta = k.betaStart + (k.betaEnd - k.betaStart) * i / double(nb - 1);
         for (uint32_t q = 0; q < ng; ++q) {
-            const double gamma = gammaMax * q / double(ng - 1);
-            m(k, q) = normalisedKernel(g, sigmaTD, beta, gamma, clampedFill);
+            m(i, q) = normalisedKernel(k, beta, k.gammaMax * q / double(ng - 1));
         }
     }
     Eigen::BDCSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -83,10 +82,8 @@ double relativeResidual(const std::vector<double>& singular, uint32_t terms) {
     return total > 0.0 ? std::sqrt(rest / total) : 0.0;
 }
 
-std::vector<double> kernelSingularValues(double g, double sigmaTD, double betaStart, double betaEnd,
-                                         double gammaMax, uint32_t nb, uint32_t ng,
-                                         bool clampedFill) {
-    return decompose(g, sigmaTD, betaStart, betaEnd, gammaMax, nb, ng, clampedFill).singular;
+std::vector<double> kernelSingularValues(const KernelGrid& grid) {
+    return decompose(grid).singular;
 }
 
 namespace {
@@ -157,11 +154,16 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
     for (int c = 0; c < 3; ++c) {
         auto it = bySigma.find(sigmaT[c]);
         if (it == bySigma.end()) {
-            it = bySigma
-                     .emplace(sigmaT[c],
-                              decompose(medium.g, sigmaT[c] * setup.lightDistance, t.betaStart,
-                                        t.betaEnd, t.gammaMax, t.gridBeta, t.gridGamma))
-                     .first;
+            KernelGrid grid;
+            grid.g = medium.g;
+            grid.sigmaTD = sigmaT[c] * setup.lightDistance;
+            grid.betaStart = t.betaStart;
+            grid.betaEnd = t.betaEnd;
+            grid.gammaMax = t.gammaMax;
+            grid.gridBeta = t.gridBeta;
+            grid.gridGamma = t.gridGamma;
+            grid.reach = setup.farDistanceMax / setup.lightDistance;
+            it = bySigma.emplace(sigmaT[c], decompose(grid)).first;
         }
         channel[c] = &it->second;
         t.singularValues[c] = it->second.singular;

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -62,14 +63,27 @@ struct TexturedPrefix {
 TexturedPrefix makeTexturedPrefix(const ScatteringTables& tables, std::span<const float> t,
                                   uint32_t slices);
 
-/// Singular values, largest first, of the normalised kernel rho(beta + gamma)
-/// exp(-sigmaTD (sin beta + sin gamma) / sin(beta + gamma)) sampled on nb x ng points over
-/// [betaStart, betaEnd] x [0, gammaMax] (endpoints included). The part beta + gamma >= pi is
-/// filled by clamping gamma to just below pi - beta, or with zeros when !clampedFill (only to
-/// show what the clamp buys).
-std::vector<double> kernelSingularValues(double g, double sigmaTD, double betaStart, double betaEnd,
-                                         double gammaMax, uint32_t nb, uint32_t ng,
-                                         bool clampedFill = true);
+/// The grid the SVD samples: the normalised kernel rho(beta + gamma) exp(-sigmaTD (sin beta +
+/// sin gamma) / sin(beta + gamma)) on gridBeta x gridGamma points over [betaStart, betaEnd] x
+/// [0, gammaMax], endpoints included.
+///
+/// Fill: gamma is clamped to the largest gamma a ray at that beta can reach: just below
+/// pi - beta (algorithm.md 5), and, with a finite `reach` (the longest camera ray over D),
+/// gamma_reach(beta) = atan2(reach sin beta, 1 - reach cos beta) < pi - beta. Both keep the
+/// grid smooth: without the second, thin media put a cliff (exp of a huge distance) along
+/// beta + gamma = pi that costs terms for a region no pixel reads. clampedFill = false fills
+/// beta + gamma >= pi with zeros instead (only to show what the clamp buys).
+struct KernelGrid {
+    double g = 0.0;
+    double sigmaTD = 0.0;  ///< sigma_t D
+    double betaStart = 0.0, betaEnd = 1.0, gammaMax = 1.0;
+    uint32_t gridBeta = 64, gridGamma = 64;
+    double reach = std::numeric_limits<double>::infinity();
+    bool clampedFill = true;
+};
+
+/// Singular values of the grid, largest first.
+std::vector<double> kernelSingularValues(const KernelGrid& grid);
 
 /// sqrt(sum_{i >= terms} s_i^2 / sum_i s_i^2) (0 for an all-zero spectrum).
 double relativeResidual(const std::vector<double>& singular, uint32_t terms);

@@ -8,9 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <memory>
-#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -110,21 +110,30 @@ vs::scene::Scene grateScene(LightType type, View view) {
 }
 
 vs::scene::Scene sceneNamed(const std::string& name) {
-    const std::pair<const char*, LightType> types[] = {
-        {"point", LightType::Point}, {"spot", LightType::Spot},
-        {"directional", LightType::Directional}};
+    const std::pair<const char*, LightType> types[] = {{"point", LightType::Point},
+                                                       {"spot", LightType::Spot},
+                                                       {"directional", LightType::Directional}};
     for (const auto& [typeName, type] : types) {
         const std::string prefix = std::string("grate ") + typeName;
-        if (name == prefix) return grateScene(type, View::Across);
-        if (name == prefix + " facing") return grateScene(type, View::Facing);
-        if (name == prefix + " away") return grateScene(type, View::Away);
+        if (name == prefix)
+            return grateScene(type, View::Across);
+        if (name == prefix + " facing")
+            return grateScene(type, View::Facing);
+        if (name == prefix + " away")
+            return grateScene(type, View::Away);
     }
-    if (name == "point") return vs::test::occluderScene(LightType::Point);
-    if (name == "spot") return vs::test::occluderScene(LightType::Spot);
-    if (name == "directional") return vs::test::occluderScene(LightType::Directional);
-    if (name == "empty") return vs::test::emptyScene();
-    if (name == "point facing") return facingScene(LightType::Point);
-    if (name == "spot facing") return facingScene(LightType::Spot);
+    if (name == "point")
+        return vs::test::occluderScene(LightType::Point);
+    if (name == "spot")
+        return vs::test::occluderScene(LightType::Spot);
+    if (name == "directional")
+        return vs::test::occluderScene(LightType::Directional);
+    if (name == "empty")
+        return vs::test::emptyScene();
+    if (name == "point facing")
+        return facingScene(LightType::Point);
+    if (name == "spot facing")
+        return facingScene(LightType::Spot);
     if (name == "directional facing") {
         vs::scene::Scene s = facingScene(LightType::Directional);
         s.light.direction = glm::normalize(glm::dvec3(-0.3, 0.1, -1.0));
@@ -154,9 +163,9 @@ const Fixture& fixture(const std::string& name) {
     options.relativeTolerance = 1e-5;
     options.minVisibilitySamples = 2048;
     const auto t0 = std::chrono::steady_clock::now();
-    f.reference = vs::reference::renderReference(f.scene, kWidth, kHeight, f.surfaces,
-                                                 visibility, options)
-                      .scatter;
+    f.reference =
+        vs::reference::renderReference(f.scene, kWidth, kHeight, f.surfaces, visibility, options)
+            .scatter;
     std::printf("[%s] reference %.2f s\n", name.c_str(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return f;
@@ -184,18 +193,18 @@ double emulatorError(const std::string& name, const MinmaxSettings& s,
     const Fixture& f = fixture(name);
     vs::minmax::MinmaxStats local;
     const auto t0 = std::chrono::steady_clock::now();
-    const vs::FloatImage image = vs::minmax::renderMinmaxCpu(f.scene, kWidth, kHeight, f.surfaces,
-                                                             f.map(), s, &local);
+    const vs::FloatImage image =
+        vs::minmax::renderMinmaxCpu(f.scene, kWidth, kHeight, f.surfaces, f.map(), s, &local);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(vs::countNonFinite(image), 0u) << name;
     const double e = relativeL1(image, f.reference);
-    std::printf("[%s] slices %u columns %u terms %u: rel L1 %.3f%%, epipole px %zu, bound hits "
-                "%zu, mean iterations %.1f, residual %.2e, %.2f s\n",
-                name.c_str(), s.slices, s.columns, s.terms, 100 * e, local.epipolePixels,
-                local.boundHits,
-                double(local.iterations) / double(local.pixels - local.epipolePixels),
-                local.residual, seconds);
+    std::printf(
+        "[%s] slices %u columns %u terms %u: rel L1 %.3f%%, epipole px %zu, bound hits "
+        "%zu, mean iterations %.1f, residual %.2e, %.2f s\n",
+        name.c_str(), s.slices, s.columns, s.terms, 100 * e, local.epipolePixels, local.boundHits,
+        double(local.iterations) / double(local.pixels - local.epipolePixels), local.residual,
+        seconds);
     if (stats) {
         *stats = local;
     }
@@ -241,8 +250,8 @@ TEST(MinmaxEmulator, PointLightMatchesTheReference) {
 
 TEST(MinmaxEmulator, PointLightEpipoleOnScreenAndBehind) {
     expectMatches({"point facing", "grate point facing", "grate point away"});
-    const auto onScreen = vs::minmax::makeEpipolarSetup(fixture("grate point facing").scene,
-                                                        kWidth, kHeight, smallSettings());
+    const auto onScreen = vs::minmax::makeEpipolarSetup(fixture("grate point facing").scene, kWidth,
+                                                        kHeight, smallSettings());
     EXPECT_TRUE(onScreen.epipoleOnScreen);
     const auto behind = vs::minmax::makeEpipolarSetup(fixture("grate point away").scene, kWidth,
                                                       kHeight, smallSettings());
@@ -254,8 +263,8 @@ TEST(MinmaxEmulator, SpotLightTexturedPathMatchesTheReference) {
 }
 
 TEST(MinmaxEmulator, DirectionalLightMatchesTheReference) {
-    expectMatches({"directional", "grate directional", "grate directional facing",
-                   "grate directional away"});
+    expectMatches(
+        {"directional", "grate directional", "grate directional facing", "grate directional away"});
 }
 
 TEST(MinmaxEmulator, ErrorFallsWithTermsSlicesAndColumns) {
@@ -269,12 +278,12 @@ TEST(MinmaxEmulator, ErrorFallsWithTermsSlicesAndColumns) {
             last = e;
         }
     };
-    sweep("spot", {smallSettings(256, 256, 1), smallSettings(256, 256, 2),
-                   smallSettings(256, 256, 4)});
-    sweep("spot", {smallSettings(64, 256, 4), smallSettings(128, 256, 4),
-                   smallSettings(256, 256, 4)});
-    sweep("grate point", {smallSettings(256, 64, 4), smallSettings(256, 128, 4),
-                          smallSettings(256, 256, 4)});
+    sweep("spot",
+          {smallSettings(256, 256, 1), smallSettings(256, 256, 2), smallSettings(256, 256, 4)});
+    sweep("spot",
+          {smallSettings(64, 256, 4), smallSettings(128, 256, 4), smallSettings(256, 256, 4)});
+    sweep("grate point",
+          {smallSettings(256, 64, 4), smallSettings(256, 128, 4), smallSettings(256, 256, 4)});
 }
 
 // Which pixels the emulator ray-marches, and the ring of traversed pixels within `ring`
@@ -355,10 +364,10 @@ SeamNumbers seamNumbers(const std::string& name, const MinmaxSettings& s) {
     n.marched = maskedError(name, image, m.marched);
     n.ring = maskedError(name, image, m.nearby);
     n.rest = maskedError(name, image, rest);
-    std::printf("[%s] ray-marched %.3f%% (%zu px), traversed within 3 px of them %.3f%% (%zu px), "
-                "rest %.3f%%\n",
-                name.c_str(), 100 * n.marched, m.marchedCount, 100 * n.ring, m.nearbyCount,
-                100 * n.rest);
+    std::printf(
+        "[%s] ray-marched %.3f%% (%zu px), traversed within 3 px of them %.3f%% (%zu px), "
+        "rest %.3f%%\n",
+        name.c_str(), 100 * n.marched, m.marchedCount, 100 * n.ring, m.nearbyCount, 100 * n.rest);
     return n;
 }
 

@@ -1,0 +1,111 @@
+#pragma once
+// The stackless traversal of one row's min-max mipmap for one camera ray (algorithm.md
+// section 6), written the way the fragment shader must do it: float column arithmetic (no
+// bitwise operations), integer counters only for the bounded loops.
+//
+// The ray at angle beta reads its row from column 0 to the end coordinate x_end (gamma_end or
+// h_end over the column width, clamped to [0, columns]). A point of column j is lit iff
+// S[j] > beta (algorithm.md 4; a node is wholly lit iff min > beta, wholly shadowed iff
+// max <= beta). The full columns [0, c_end), c_end = min(floor(x_end), columns - 1), are
+// walked in the tree; the last column c_end is partial and is lit over [c_end, x_end] iff
+// S[c_end] > beta. Lit stretches are merged into maximal runs and reported once each, so the
+// caller pays its prefix-sum reads per run, not per node.
+//
+// Walk: at column c on level k (node width 2^k), read node c / 2^k; lit or shadowed: step
+// c += 2^k and climb while c is a multiple of 2^(k+1) and c + 2^(k+1) <= c_end; mixed: go down
+// one level. Before each read, go down while c + 2^k > c_end (a node never reaches past
+// c_end, so the odd-width end nodes' missing children are never read as if real).
+// Each node read is one iteration; after maxIterations, the rest [c, x_end] is marched in
+// fallbackSteps steps of q = ceil((c_end + 1 - c) / fallbackSteps) columns, each lit iff S at
+// its column c + m q + floor(q / 2) is > beta (exact when q = 1).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "minmax/minmax_tree_cpu.hpp"
+
+namespace vs::minmax {
+
+struct TraversalResult {
+    uint32_t iterations = 0;  ///< node reads of the walk (the partial column included)
+    bool boundHit = false;    ///< the walk stopped at maxIterations and the rest was marched
+};
+
+/// Calls onRun(a, b) (floats, column coordinates, a < b) for each maximal lit run of the ray.
+template <typename OnRun>
+TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uint32_t row,
+                            float beta, float xEnd, uint32_t maxIterations, uint32_t fallbackSteps,
+                            OnRun&& onRun) {
+    TraversalResult result;
+    const float width = float(map.columns);
+    const float levels = float(tree.levels);
+    xEnd = std::clamp(xEnd, 0.0f, width);
+    const float cEnd = std::min(std::floor(xEnd), width - 1.0f);
+    const float* sRow = map.s.data() + size_t{row} * map.columns;
+    const auto readS = [&](float column) { return sRow[static_cast<size_t>(column)]; };
+
+    float runStart = -1.0f;  // < 0: no open run
+    // A stretch starting at column coordinate a, lit or not: opens or closes the run.
+    const auto visit = [&](bool lit, float a) {
+        if (lit) {
+            if (runStart < 0.0f) {
+                runStart = a;
+            }
+        } else if (runStart >= 0.0f) {
+            onRun(runStart, a);
+            runStart = -1.0f;
+        }
+    };
+
+    float c = 0.0f;
+    float level = 0.0f;  // k
+    float size = 1.0f;   // 2^k
+    const auto climb = [&]() {
+        while (level + 1.0f < levels && c - 2.0f * size * std::floor(c / (2.0f * size)) == 0.0f &&
+               c + 2.0f * size <= cEnd) {
+            level += 1.0f;
+            size *= 2.0f;
+        }
+        while (level > 0.0f && c + size > cEnd) {
+            level -= 1.0f;
+            size *= 0.5f;
+        }
+    };
+    climb();
+    for (uint32_t it = 0; it < maxIterations && c < cEnd; ++it) {
+        ++result.iterations;
+        const glm::vec2 node = minmaxNode(tree, map, row, static_cast<uint32_t>(level),
+                                          static_cast<uint32_t>(c / size));
+        if (node.x > beta || node.y <= beta) {
+            visit(node.x > beta, c);
+            c += size;
+            climb();
+        } else {
+            level -= 1.0f;  // mixed; level 0 nodes never are (min == max)
+            size *= 0.5f;
+        }
+    }
+
+    if (c < cEnd) {
+        result.boundHit = true;
+        const float q = std::ceil((cEnd + 1.0f - c) / float(fallbackSteps));
+        for (uint32_t m = 0; m < fallbackSteps; ++m) {
+            const float a = c + float(m) * q;
+            if (!(a < xEnd)) {
+                break;
+            }
+            const float column = std::min(a + std::floor(0.5f * q), cEnd);
+            visit(readS(column) > beta, a);
+        }
+    } else if (xEnd > cEnd) {
+        ++result.iterations;
+        visit(readS(cEnd) > beta, cEnd);
+    }
+    if (runStart >= 0.0f) {
+        onRun(runStart, xEnd);
+    }
+    return result;
+}
+
+}  // namespace vs::minmax
