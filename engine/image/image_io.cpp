@@ -1,5 +1,7 @@
 #include "image/image_io.hpp"
 
+#include <span>
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -86,6 +88,18 @@ void writeExr(const fs::path& path, const FloatImage& image) {
     });
 }
 
+void writeCodes(const fs::path& path, uint32_t width, uint32_t height,
+                const std::vector<std::string>& names, std::span<const uint8_t> codes) {
+    OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height),
+                         static_cast<int>(names.size()), OIIO::TypeDesc::UINT8);
+    spec.channelnames = names;
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("oiio:dither", 0);
+    writeFileAtomically(path, [&](const fs::path& temporary) {
+        writeWithOiio(path, temporary, spec, codes.data());
+    });
+}
+
 void writePng(const fs::path& path, const FloatImage& image, const PngOptions& options) {
     const float exposure = options.toneMap.exposure;
     if (!std::isfinite(exposure) || exposure < 0.0f) {
@@ -123,14 +137,7 @@ void writePng(const fs::path& path, const FloatImage& image, const PngOptions& o
         }
     }
 
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height),
-                         static_cast<int>(sources.size()), OIIO::TypeDesc::UINT8);
-    spec.channelnames = names;
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("oiio:dither", 0);
-    writeFileAtomically(path, [&](const fs::path& temporary) {
-        writeWithOiio(path, temporary, spec, codes.data());
-    });
+    writeCodes(path, image.width, image.height, names, codes);
 }
 
 /// Puts the channels back into the order named by kChannelOrderAttribute, when that attribute
@@ -228,6 +235,18 @@ FloatImage readImage(const fs::path& path) {
     restoreChannelOrder(image, spec.get_string_attribute(kChannelOrderAttribute));
     in->close();
     return image;
+}
+
+void writeSrgb8Png(const fs::path& path, uint32_t width, uint32_t height,
+                   std::span<const uint8_t> rgb) {
+    if (imageFormatFor(path) != ImageFormat::Png) {
+        fail("cannot write image '{}': 8-bit sRGB codes can only go to a .png", path.string());
+    }
+    if (width == 0 || height == 0 || rgb.size() != size_t(width) * height * 3) {
+        fail("cannot write image '{}': {} codes for a {}x{} RGB image", path.string(), rgb.size(),
+             width, height);
+    }
+    writeCodes(path, width, height, {"R", "G", "B"}, rgb);
 }
 
 }  // namespace vs

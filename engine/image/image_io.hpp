@@ -3,7 +3,9 @@
 // PNG for looking at. OpenImageIO does the encoding but stays out of this header so that the
 // rest of the engine does not compile against it.
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 
 #include "image/float_image.hpp"
 #include "image/tonemap.hpp"
@@ -30,6 +32,11 @@ struct PngOptions {
 /// samples (with their count), is empty, is inconsistent, or cannot be written.
 void writeImage(const std::filesystem::path& path, const FloatImage& image,
                 const PngOptions& pngOptions = {});
+
+/// Writes 8-bit sRGB codes (already tone-mapped, e.g. by the GPU tonemap pass), RGB
+/// interleaved, row 0 at the top, to a .png atomically. Throws vs::Error naming the path.
+void writeSrgb8Png(const std::filesystem::path& path, uint32_t width, uint32_t height,
+                   std::span<const uint8_t> rgb);
 
 /// Reads the first subimage of any file OpenImageIO understands as float samples, with the
 /// file's channel names. Values are as stored, not converted: a PNG gives its encoded sRGB

@@ -1,5 +1,7 @@
 #include "render/render_settings.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "dx9/profile.hpp"
 
@@ -37,6 +39,9 @@ void validateSettings(const RenderSettings& s) {
     }
     if (!(s.referenceTolerance > 0.0 && s.referenceTolerance < 1.0)) {
         fail("--tolerance {}: must be in (0, 1)", s.referenceTolerance);
+    }
+    if (!(s.exposure >= 0.0f) || std::isinf(s.exposure)) {
+        fail("--exposure {}: must be finite and >= 0", s.exposure);
     }
     if (s.method == Method::Minmax) {
         fail("--method minmax: the min-max mipmap method is not implemented yet; use raymarch "

@@ -26,6 +26,9 @@ struct RenderSettings {
     /// The CPU reference's visibility and ray ends: the GPU's shadow map and surface
     /// distances (false), or exact ray-triangle geometry (true, "--reference-visibility exact").
     bool referenceExact = false;
+    /// Also tone-map the final AOV on the GPU (the tonemap pass) into display codes.
+    bool display = false;
+    float exposure = 1.0f;  ///< of the tone curve (engine/image/tonemap.hpp)
 };
 
 /// Checks ranges; throws vs::Error naming the setting (as its command-line flag).

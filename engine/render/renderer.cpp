@@ -8,6 +8,7 @@
 #include "passes/camera/camera_pass.hpp"
 #include "passes/composite/composite_pass.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
+#include "passes/tonemap/tonemap_pass.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/reference_frame.hpp"
@@ -76,7 +77,12 @@ struct Renderer::Impl {
         std::unique_ptr<vk::Image> shadowMap;
         std::unique_ptr<vk::Image> surfaceDistance;
         std::unique_ptr<vk::Image> surfaceRadiance;
+        std::unique_ptr<vk::Image> display;
     };
+
+    static bool wantsDisplay(const RenderSettings& s) {
+        return s.display && s.aov == Aov::Final && s.method != Method::Reference;
+    }
 
     void writeUniforms(const RenderSettings& settings) {
         const FrameUniforms uniforms = makeFrameUniforms(
@@ -144,6 +150,14 @@ struct Renderer::Impl {
             scatter = addVolumetrics(graph, resources, inputs,
                                      settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{});
         }
+        fg::ImageHandle displayTarget;
+        if (wantsDisplay(settings)) {
+            outputs.display = std::make_unique<vk::Image>(
+                context, fg::ImageDesc{.width = w, .height = h, .format = VK_FORMAT_R8G8B8A8_UNORM},
+                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+            displayTarget = graph.importImage("display (read back)", outputs.display->physical(),
+                                              fg::access::kNone, readable);
+        }
         passes::CompositeTargets targets;
         if (settings.aov == Aov::Final) {
             targets.finalRadiance = aovTarget;
@@ -151,8 +165,13 @@ struct Renderer::Impl {
             targets.transmittance = aovTarget;
         }
         if (settings.aov != Aov::Scatter || !scene.medium) {
-            (void)passes::addCompositePass(graph, resources, w, h, camera.surfaceRadiance,
-                                           camera.surfaceDistance, scatter, targets);
+            const passes::CompositeOutputs composite = passes::addCompositePass(
+                graph, resources, w, h, camera.surfaceRadiance, camera.surfaceDistance, scatter,
+                targets);
+            if (displayTarget.valid()) {
+                (void)passes::addTonemapPass(graph, resources, w, h, composite.finalRadiance,
+                                             settings.exposure, displayTarget);
+            }
         }
     }
 
@@ -218,6 +237,15 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     if (settings.method != Method::Reference) {
         result.image = rgbFromRgba(vk::readbackFloats(impl.context, *outputs.aov, readable),
                                    settings.width, settings.height);
+        if (outputs.display) {
+            const std::vector<std::byte> rgba = vk::readbackImage(impl.context, *outputs.display, readable);
+            result.display.resize(size_t(settings.width) * settings.height * 3);
+            for (size_t p = 0; p < size_t(settings.width) * settings.height; ++p) {
+                for (size_t c = 0; c < 3; ++c) {
+                    result.display[p * 3 + c] = static_cast<uint8_t>(rgba[p * 4 + c]);
+                }
+            }
+        }
         return result;
     }
 

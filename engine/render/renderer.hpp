@@ -23,6 +23,8 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 
 struct FrameResult {
     FloatImage image;                  ///< the requested AOV, channels R,G,B
+    /// With RenderSettings::display on the final AOV: sRGB codes, RGB, row 0 at the top.
+    std::vector<uint8_t> display;
     std::vector<vk::PassTime> passes;  ///< GPU time per pass of the last timed frame
     std::string graphText;             ///< the compiled graph that ran
 };

@@ -7,6 +7,7 @@
 
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
+#include "image/tonemap.hpp"
 #include "render/renderer.hpp"
 #include "support/test_scenes.hpp"
 
@@ -105,6 +106,27 @@ TEST_F(Render, FinalIsSurfaceTimesTransmittancePlusScatter) {
         surfacePixels += finalImage.data[i] > scatter.data[i] + 1e-4f ? 1 : 0;
     }
     EXPECT_GT(surfacePixels, 10u) << "the lit occluder should show in the final image";
+}
+
+TEST_F(Render, GpuToneMapGivesTheCpuCodes) {
+    const scene::Scene s = occluderScene(scene::LightType::Spot);
+    render::Renderer renderer(context(), s);
+    render::RenderSettings settings = smallSettings(render::Method::Raymarch, render::Aov::Final, 32);
+    settings.display = true;
+    settings.exposure = 4.0f;
+    const render::FrameResult frame = renderer.render(settings);
+    ASSERT_EQ(frame.display.size(), frame.image.data.size());
+    int worst = 0;
+    size_t nonBlack = 0;
+    for (size_t i = 0; i < frame.display.size(); ++i) {
+        const int cpu = toneMapToSrgb8(frame.image.data[i], ToneMap{.exposure = 4.0f});
+        worst = std::max(worst, std::abs(cpu - int(frame.display[i])));
+        nonBlack += frame.display[i] > 0 ? 1 : 0;
+    }
+    // GPU UNORM conversion and pow() may round differently from the CPU by one code.
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(nonBlack, frame.display.size() / 4);
+    EXPECT_NE(frame.graphText.find("\"tonemap\""), std::string::npos);
 }
 
 TEST_F(Render, GraphHoldsOnlyThePassesTheSceneNeeds) {

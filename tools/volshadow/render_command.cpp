@@ -52,7 +52,10 @@ int run(RenderOptions& o) {
     if (o.repeat == 0) {
         fail("--repeat 0: must be at least 1");
     }
-    const render::RenderSettings settings = resolveSettings(o.common);
+    render::RenderSettings settings = resolveSettings(o.common);
+    // A PNG of the final image is tone-mapped on the GPU, by the tonemap pass.
+    settings.display = imageFormatFor(o.output) == ImageFormat::Png;
+    settings.exposure = o.exposure;
     const scene::Scene scene = loadSceneWithOverrides(o.common);
     vk::Context context(o.common.context);
     render::Renderer renderer(context, scene);
@@ -69,7 +72,16 @@ int run(RenderOptions& o) {
     }
     const render::FrameResult result =
         renderer.render(settings, timed ? o.repeat : 0, progress);
-    writeImage(o.output, result.image, PngOptions{.toneMap = {.exposure = o.exposure}});
+    if (!result.display.empty()) {
+        // The tone curve maps NaN to black: check the linear image it came from instead.
+        if (const size_t bad = countNonFinite(result.image); bad > 0) {
+            fail("{}: {} NaN or infinite samples in the rendered image; nothing written",
+                 o.output, bad);
+        }
+        writeSrgb8Png(o.output, settings.width, settings.height, result.display);
+    } else {
+        writeImage(o.output, result.image, PngOptions{.toneMap = {.exposure = o.exposure}});
+    }
     if (timed) {
         writeTextFileAtomically(o.timings, timingsJson(result, settings, o.repeat));
     }
