@@ -217,7 +217,8 @@ TEST(MinmaxSetup, EpipoleJustOnAndOffTheScreenEdge) {
     settings.slices = 64;
     const uint32_t w = 40, h = 30;
     double lastSpan = 0.0;
-    for (int i = 0; i <= 8; ++i) {
+    int full = 0;
+    for (int i = 0; i <= 10; ++i) {
         vs::scene::Scene scene =
             cameraScene(vs::scene::LightType::Point, {0, 0, 0}, {0, 1, 0}, {0, 0, 1});
         const double tanHalf = std::tan(0.5 * scene.camera.yfov);
@@ -227,8 +228,10 @@ TEST(MinmaxSetup, EpipoleJustOnAndOffTheScreenEdge) {
         checkCoverage(scene, w, h, settings, setup);
         EXPECT_GE(setup.alphaSpan, lastSpan - 1e-12);
         lastSpan = setup.alphaSpan;
-        EXPECT_EQ(setup.fullCircle, ndcY <= 1.0 - 1.0 / h);
+        EXPECT_EQ(setup.fullCircle, ndcY <= 1.0 - 1.0 / h) << ndcY;
+        full += setup.fullCircle;
     }
+    EXPECT_EQ(full, 2);  // ndc 0.96 and 0.95: inside the top pixel centres' row at 1 - 1/30
 }
 
 TEST(MinmaxSetup, EyeAtTheLightStaysFinite) {
