@@ -6,6 +6,14 @@ namespace vs {
 
 fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResources& resources,
                                const VolumetricsInputs& inputs, fg::ImageHandle target) {
+    if (inputs.minmax != nullptr) {
+        return passes::addMinmaxPasses(graph, resources, *inputs.minmax,
+                                       {.width = inputs.width,
+                                        .height = inputs.height,
+                                        .surfaceDistance = inputs.surfaceDistance,
+                                        .shadowMap = inputs.shadowMap},
+                                       target);
+    }
     return passes::addRaymarchPass(graph, resources, inputs.width, inputs.height, inputs.form,
                                    inputs.surfaceDistance, inputs.shadowMap, target);
 }

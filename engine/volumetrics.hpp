@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "fg/frame_graph.hpp"
+#include "passes/minmax/minmax_passes.hpp"
 #include "passes/pass_resources.hpp"
 
 namespace vs {
@@ -17,6 +18,8 @@ struct VolumetricsInputs {
     fg::PassForm form = fg::PassForm::Fragment;
     fg::ImageHandle surfaceDistance;  ///< R32F eye-to-surface distance, 0 = no surface
     fg::ImageHandle shadowMap;        ///< invalid when nothing casts shadows
+    /// The min-max method's frame (passes::prepareMinmax); null: brute-force ray marching.
+    const passes::MinmaxFrameState* minmax = nullptr;
 };
 
 /// Adds the scattering passes; returns the in-scattered radiance (RGBA32F). Writes into

@@ -44,8 +44,7 @@ void validateSettings(const RenderSettings& s) {
         fail("--exposure {}: must be finite and >= 0", s.exposure);
     }
     if (s.method == Method::Minmax) {
-        fail("--method minmax: the min-max mipmap method is not implemented yet; use raymarch "
-             "or reference");
+        minmax::validateMinmaxSettings(s.minmax);
     }
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fg/frame_graph.hpp"
+#include "minmax/minmax_settings.hpp"
 
 namespace vs::render {
 
@@ -29,6 +30,7 @@ struct RenderSettings {
     /// Also tone-map the final AOV on the GPU (the tonemap pass) into display codes.
     bool display = false;
     float exposure = 1.0f;  ///< of the tone curve (engine/image/tonemap.hpp)
+    minmax::MinmaxSettings minmax;  ///< --method minmax
 };
 
 /// Checks ranges; throws vs::Error naming the setting (as its command-line flag).

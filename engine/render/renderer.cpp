@@ -142,11 +142,15 @@ struct Renderer::Impl {
 
         fg::ImageHandle scatter;
         if (scene.medium) {
+            if (settings.method == Method::Minmax) {
+                minmax = passes::prepareMinmax(context, scene, w, h, settings.minmax);
+            }
             const VolumetricsInputs inputs{.width = w,
                                            .height = h,
                                            .form = settings.path,
                                            .surfaceDistance = camera.surfaceDistance,
-                                           .shadowMap = shadowMap};
+                                           .shadowMap = shadowMap,
+                                           .minmax = minmax.get()};
             scatter = addVolumetrics(graph, resources, inputs,
                                      settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{});
         }
@@ -185,6 +189,7 @@ struct Renderer::Impl {
     vk::Buffer frameBuffer;
     vk::TransientPool pool;
     passes::PassResources resources;
+    std::unique_ptr<passes::MinmaxFrameState> minmax;  ///< the current frame's, if minmax
 };
 
 Renderer::Renderer(vk::Context& context, const scene::Scene& scene)

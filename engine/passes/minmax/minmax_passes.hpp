@@ -1,0 +1,58 @@
+#pragma once
+// The 1D min-max mipmap method as frame-graph passes, fragment form only (the DX9 profile):
+//   rectify            S[alpha, column] (and the light factor T for spot lights)
+//   minmax level k     one level of the per-row min-max tree, k = 1 .. levels-1
+//   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log2 steps
+//   minmax scatter     per pixel: stackless traversal, lit runs from the tables
+//   epipole march      ray marching of the pixels near the epipole (only when some exist)
+// The CPU part of a frame (epipolar setup, SVD tables) is engine/minmax; each pass mirrors
+// its CPU emulation there. See engine/passes/minmax/README.md.
+
+#include <memory>
+#include <optional>
+
+#include "fg/frame_graph.hpp"
+#include "minmax/epipolar_setup.hpp"
+#include "minmax/minmax_settings.hpp"
+#include "minmax/scattering_tables.hpp"
+#include "passes/minmax/minmax_uniforms.hpp"
+#include "passes/pass_resources.hpp"
+#include "vk/buffer.hpp"
+#include "vk/image.hpp"
+
+namespace vs::passes {
+
+/// What the CPU computed for this frame, and the tables it uploaded.
+struct MinmaxFrameState {
+    minmax::EpipolarSetup setup;
+    std::optional<minmax::ScatteringTables> tables;  ///< point and spot lights
+    MinmaxUniforms uniforms{};
+    bool textured = false;      ///< spot light: per-row prefix sums of Gamma_i T
+    bool epipolePass = false;   ///< some pixel is ray-marched instead of traversed
+    std::vector<uint32_t> levelWidth;   ///< per level (0 = S itself)
+    std::vector<uint32_t> levelOffset;  ///< per level, x offset in its atlas
+    uint32_t atlasWidth = 1;
+    std::unique_ptr<vk::Buffer> uniformBuffer;
+    std::unique_ptr<vk::Image> bTable, pTable, gammaColumn;
+};
+
+/// The CPU share of a frame: the epipolar setup, the SVD tables and their upload, the
+/// uniforms. Throws vs::Error for settings out of range (naming the flag).
+std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scene::Scene& scene,
+                                                uint32_t width, uint32_t height,
+                                                const minmax::MinmaxSettings& settings);
+
+struct MinmaxInputs {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    fg::ImageHandle surfaceDistance;
+    fg::ImageHandle shadowMap;  ///< invalid without geometry
+};
+
+/// Adds the passes; returns the in-scattered radiance (RGBA32F; alpha 1 traversed, 2 the
+/// traversal hit its bound, 0 ray-marched near the epipole).
+fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& resources,
+                                const MinmaxFrameState& state, const MinmaxInputs& inputs,
+                                fg::ImageHandle target = {});
+
+}  // namespace vs::passes

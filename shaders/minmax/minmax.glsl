@@ -1,0 +1,55 @@
+// Constants of the min-max method for one frame (engine/passes/minmax/minmax_uniforms.hpp
+// mirrors it), and the per-pixel epipolar coordinates of engine/minmax/epipolar_setup.hpp.
+layout(set = 0, binding = 5, std140) uniform Minmax {
+    vec4 l;       // xyz: unit eye -> light (directional: against the light); w = D
+    vec4 u1;      // xyz; w = alphaStart
+    vec4 u2;      // xyz; w = alphaSpan
+    vec4 grid;    // slices, columns, columnWidth, fullCircle (0/1)
+    vec4 tables;  // terms, betaStart, betaEnd, betaTableSize
+    vec4 march;   // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
+    vec4 tree;    // levels, atlasWidth, directional (0/1), textured (0/1)
+    float levelOffset[16];  // x offset of level k (k >= 1) in its atlas
+} mm;
+
+const float kTwoPi = 6.28318530717959;
+const int kMaxTraversal = 65536;  // the fixed loop bound; mm.march.z is below it
+const int kMaxTerms = 16;
+
+// Exact read of texel (x, y) of a w x h texture: nearest sampling at the texel centre.
+vec4 texel(sampler2D t, float x, float y, vec2 size) {
+    return textureLod(t, (vec2(x, y) + 0.5) / size, 0.0);
+}
+
+float rowCoordinate(float alpha) {
+    float x = mod(alpha - mm.u1.w, kTwoPi);
+    if (mm.grid.w < 0.5 && x > mm.u2.w) {
+        x = (x - mm.u2.w) < (kTwoPi - x) ? mm.u2.w : 0.0;
+    }
+    return x / mm.u2.w * mm.grid.x;
+}
+
+float nearestRow(float rowCoord) {
+    float r = floor(rowCoord);
+    if (mm.grid.w > 0.5) {
+        r = r - mm.grid.x * floor(r / mm.grid.x);
+    }
+    return clamp(r, 0.0, mm.grid.x - 1.0);
+}
+
+// gamma_end (point, spot) or h_end (directional) of a ray of length d.
+float endCoordinate(float sinBeta, float cosBeta, float d) {
+    return mm.tree.z > 0.5 ? d * sinBeta : atan(d * sinBeta, mm.l.w - d * cosBeta);
+}
+
+// Pixels ray-marched instead of traversed: near the epipole or anti-epipole, or with a
+// far-plane end coordinate too short for the tables (engine/minmax/README.md).
+bool marchedPixel(vec3 v) {
+    float cosBeta = dot(v, mm.l.xyz);
+    float sinBeta = length(cross(v, mm.l.xyz));
+    float beta = atan(sinBeta, cosBeta);
+    if (beta < mm.march.x || 3.14159265358979 - beta < mm.march.x) {
+        return true;
+    }
+    float far = frame.cameraPosition.w / max(dot(v, frame.cameraForward.xyz), 1e-6);
+    return endCoordinate(sinBeta, cosBeta, far) < mm.march.y;
+}
