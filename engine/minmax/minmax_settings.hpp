@@ -12,7 +12,10 @@ inline constexpr uint32_t kMaxTextureSide = 4096;
 inline constexpr uint32_t kMaxTerms = 16;
 
 struct MinmaxSettings {
-    uint32_t slices = 512;      ///< rows of the rectified map (epipolar slices), 1..4096
+    /// rows of the rectified map (epipolar slices), 1..4096. 1024: a spot light reads its
+    /// light factor T from the nearest row, and a projector texture needs the rows
+    /// (docs/results.md: 512 rows leave 2.8% on the projector scene, 1024 rows 1.4%).
+    uint32_t slices = 1024;
     uint32_t columns = 1024;    ///< light-angle columns, 1..4096, any width
     uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
     double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)

@@ -10,5 +10,8 @@ void main() {
     if (!marchedPixel(cameraRay(gl_FragCoord.xy))) {
         discard;
     }
-    scatter = vec4(marchRay(gl_FragCoord.xy), 0.0);
+    // A directional light has no 1/r^2 peak to resolve.
+    scatter = vec4(frame.lightPosition.w == kLightDirectional ? marchRay(gl_FragCoord.xy)
+                                                              : marchRayNearLight(gl_FragCoord.xy),
+                   0.0);
 }

@@ -9,6 +9,48 @@ layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
 // A DX9-class loop needs a fixed bound; the step count is a uniform below it.
 const int kMaxMarchSteps = 16384;
 
+// The integrand of equation (1) at distance s along `direction` (without ds).
+vec3 inScattering(vec3 direction, float s) {
+    vec3 p = frame.cameraPosition.xyz + s * direction;
+    if (shadowVisibility(p) <= 0.0) {
+        return vec3(0.0);
+    }
+    vec3 travel;
+    float lightDistance;
+    vec3 incident = incidentRadiance(p, travel, lightDistance);
+    float phase = henyeyGreenstein(dot(travel, -direction), frame.sigmaS.w);
+    return exp(-frame.sigmaT.rgb * (s + lightDistance)) * incident * phase;
+}
+
+// For rays that pass close to a point or spot light (the pixels near the epipole): equal
+// steps in phi = atan((s - s*) / h), s* the closest approach and h its distance, instead of
+// equal steps in s. Since ds / r^2 = dphi / h, the 1/r^2 peak becomes smooth in phi and N
+// steps resolve it (docs/numerics.md).
+vec3 marchRayNearLight(vec2 pixelCentre) {
+    float surfaceDistance =
+        textureLod(surfaceDistanceMap, pixelCentre * frame.imageSize.zw, 0.0).r;
+    vec3 direction = cameraRay(pixelCentre);
+    float len = rayLength(direction, surfaceDistance);
+    vec3 toLight = frame.lightPosition.xyz - frame.cameraPosition.xyz;
+    float closest = dot(toLight, direction);
+    float h = max(length(toLight - closest * direction), 1e-6 * max(len, 1e-6));
+    float phi0 = atan(-closest / h);
+    float phi1 = atan((len - closest) / h);
+    int steps = int(frame.sigmaT.w);
+    float dphi = (phi1 - phi0) / float(steps);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < kMaxMarchSteps; ++i) {
+        if (i >= steps) {
+            break;
+        }
+        float phi = phi0 + (float(i) + 0.5) * dphi;
+        float c = cos(phi);
+        float s = closest + h * tan(phi);
+        sum += inScattering(direction, s) * (h / (c * c));
+    }
+    return frame.sigmaS.rgb * sum * dphi;
+}
+
 vec3 marchRay(vec2 pixelCentre) {
     float surfaceDistance =
         textureLod(surfaceDistanceMap, pixelCentre * frame.imageSize.zw, 0.0).r;

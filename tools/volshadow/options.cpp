@@ -63,6 +63,33 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
                        "every GPU pass)")
         ->check(CLI::IsMember({"shadow-map", "exact"}))
         ->capture_default_str();
+    const std::string mm = "Min-max method (--method minmax)";
+    minmax::MinmaxSettings& m = o.settings.minmax;
+    command.add_option("--slices", m.slices, "rows of the rectified shadow map (epipolar slices), <= 4096")
+        ->capture_default_str()->group(mm);
+    command.add_option("--columns", m.columns, "light-angle columns of the rectified map, <= 4095")
+        ->capture_default_str()->group(mm);
+    command.add_option("--terms", m.terms, "SVD terms N of the scattering tables; 0 = choose from --error-target")
+        ->capture_default_str()->group(mm);
+    command.add_option("--error-target", m.errorTarget,
+                       "with --terms 0: the smallest N whose relative SVD residual is below this")
+        ->capture_default_str()->group(mm);
+    command.add_option("--svd-grid", m.gridBeta,
+                       "SVD sampling grid side (beta x gamma); 0 = from |g|: 64 up to 0.5, 128 up "
+                       "to 0.8, 256 above")
+        ->capture_default_str()->group(mm)
+        ->each([&m](const std::string&) { m.gridGamma = m.gridBeta; });
+    command.add_option("--epipole-angle", m.epipoleAngle,
+                       "radians: pixels this close to the epipole or anti-epipole are ray-marched")
+        ->capture_default_str()->group(mm);
+    command.add_option("--min-ray-span", m.minRaySpan,
+                       "pixels whose far-plane end is below this fraction of the column range are "
+                       "ray-marched")
+        ->capture_default_str()->group(mm);
+    command.add_option("--max-iterations", m.maxIterations,
+                       "traversal steps per pixel; a pixel that reaches it is finished by a march "
+                       "and counted")
+        ->capture_default_str()->group(mm);
     command.add_option("--device", o.context.device,
                        "Vulkan device by index or name substring (default lavapipe; also "
                        "VOLSHADOW_DEVICE)");
