@@ -1,2 +1,3 @@
 add_subdirectory(volshadow)
 add_subdirectory(scenegen)
+add_subdirectory(bench)

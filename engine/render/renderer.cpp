@@ -78,6 +78,7 @@ struct Renderer::Impl {
         std::unique_ptr<vk::Image> surfaceDistance;
         std::unique_ptr<vk::Image> surfaceRadiance;
         std::unique_ptr<vk::Image> display;
+        std::unique_ptr<vk::Image> scatter;  ///< minmax: read back for its counts
     };
 
     static bool wantsDisplay(const RenderSettings& s) {
@@ -142,8 +143,16 @@ struct Renderer::Impl {
 
         fg::ImageHandle scatter;
         if (scene.medium) {
+            fg::ImageHandle scatterTarget = settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{};
             if (settings.method == Method::Minmax) {
                 minmax = passes::prepareMinmax(context, scene, w, h, settings.minmax);
+                if (!scatterTarget.valid()) {
+                    // Read back too: its alpha says which pixels hit the bound or were marched.
+                    outputs.scatter = std::make_unique<vk::Image>(
+                        context, fg::ImageDesc{.width = w, .height = h}, kOutputUsage);
+                    scatterTarget = graph.importImage("scatter (read back)", outputs.scatter->physical(),
+                                                      fg::access::kNone, readable);
+                }
             }
             const VolumetricsInputs inputs{.width = w,
                                            .height = h,
@@ -151,8 +160,7 @@ struct Renderer::Impl {
                                            .surfaceDistance = camera.surfaceDistance,
                                            .shadowMap = shadowMap,
                                            .minmax = minmax.get()};
-            scatter = addVolumetrics(graph, resources, inputs,
-                                     settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{});
+            scatter = addVolumetrics(graph, resources, inputs, scatterTarget);
         }
         fg::ImageHandle displayTarget;
         if (wantsDisplay(settings)) {
@@ -240,8 +248,24 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
 
     const fg::Access& readable = fg::access::kTransferSrc;
     if (settings.method != Method::Reference) {
-        result.image = rgbFromRgba(vk::readbackFloats(impl.context, *outputs.aov, readable),
-                                   settings.width, settings.height);
+        const std::vector<float> aov = vk::readbackFloats(impl.context, *outputs.aov, readable);
+        result.image = rgbFromRgba(aov, settings.width, settings.height);
+        if (impl.minmax && impl.scene.medium) {
+            const std::vector<float> scatter =
+                outputs.scatter ? vk::readbackFloats(impl.context, *outputs.scatter, readable) : aov;
+            MinmaxReport report;
+            if (impl.minmax->tables) {
+                report.terms = impl.minmax->tables->terms;
+                report.residual = impl.minmax->tables->maxResidual;
+            }
+            report.pixels = size_t(settings.width) * settings.height;
+            for (size_t p = 0; p < report.pixels; ++p) {
+                const float status = scatter[p * 4 + 3];  // 1 traversed, 2 bound hit, 0 marched
+                report.boundHits += status > 1.5f ? 1 : 0;
+                report.marchedPixels += status < 0.5f ? 1 : 0;
+            }
+            result.minmax = report;
+        }
         if (outputs.display) {
             const std::vector<std::byte> rgba = vk::readbackImage(impl.context, *outputs.display, readable);
             result.display.resize(size_t(settings.width) * settings.height * 3);

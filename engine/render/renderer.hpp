@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,22 @@ namespace vs::render {
 /// Progress of a long CPU computation: (done, total).
 using ProgressFn = std::function<void(size_t, size_t)>;
 
+/// What the min-max method did in a frame.
+struct MinmaxReport {
+    uint32_t terms = 0;           ///< SVD terms (0 for a directional light)
+    double residual = 0.0;        ///< largest relative SVD residual of the tables
+    size_t pixels = 0;            ///< pixels of the image
+    size_t boundHits = 0;         ///< traversals that reached --max-iterations (finished by a march)
+    size_t marchedPixels = 0;     ///< pixels ray-marched near the epipole
+};
+
 struct FrameResult {
     FloatImage image;                  ///< the requested AOV, channels R,G,B
     /// With RenderSettings::display on the final AOV: sRGB codes, RGB, row 0 at the top.
     std::vector<uint8_t> display;
     std::vector<vk::PassTime> passes;  ///< GPU time per pass of the last timed frame
     std::string graphText;             ///< the compiled graph that ran
+    std::optional<MinmaxReport> minmax;  ///< with --method minmax and a medium
 };
 
 class Renderer {

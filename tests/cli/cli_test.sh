@@ -49,7 +49,9 @@ expect "unwritable directory" 1 "missing-dir" -- "$bin" render --size 8x8 --step
 expect "bad size" 1 "--size" -- "$bin" render --size 0x10 -o "$work/bad.exr"
 expect "bad g override" 1 "g" -- "$bin" render --g 1.5 -o "$work/g.exr"
 no_file "no output for a bad override" "$work/g.exr"
-expect "minmax refused until implemented" 1 "minmax" -- "$bin" render --method minmax -o "$work/mm.exr"
+expect "minmax renders and reports its counts" 0 "hit the traversal bound" -- "$bin" render --validate --method minmax --size 32x24 --slices 64 --columns 64 -o "$work/mm.exr"
+expect "minmax setting out of range" 1 "--slices" -- "$bin" render --method minmax --slices 5000 -o "$work/mm2.exr"
+no_file "no output for a bad minmax setting" "$work/mm2.exr"
 expect "malformed flag" 2 "" -- "$bin" render --steps many -o "$work/x.exr"
 expect "no subcommand" 2 "" -- "$bin"
 expect "graph prints passes" 0 "raymarch" -- "$bin" graph --size 16x16

@@ -33,13 +33,21 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
         passes.push_back({{"name", pass.name}, {"ms", pass.ms}});
         total += pass.ms;
     }
-    const nlohmann::json json{{"passes", passes},
+    nlohmann::json json{{"passes", passes},
                               {"total_ms", total},
                               {"frames", repeat},
                               {"statistic", repeat > 1 ? "median" : "single"},
                               {"method", render::toString(s.method)},
                               {"width", s.width},
                               {"height", s.height}};
+    if (result.minmax) {
+        const render::MinmaxReport& m = *result.minmax;
+        json["minmax"] = {{"terms", m.terms},
+                          {"svd_residual", m.residual},
+                          {"pixels", m.pixels},
+                          {"bound_hits", m.boundHits},
+                          {"marched_pixels", m.marchedPixels}};
+    }
     return json.dump(2) + "\n";
 }
 
@@ -72,6 +80,13 @@ int run(RenderOptions& o) {
     }
     const render::FrameResult result =
         renderer.render(settings, timed ? o.repeat : 0, progress);
+    if (result.minmax) {
+        const render::MinmaxReport& m = *result.minmax;
+        fmt::print(stderr,
+                   "minmax: {} SVD terms (residual {:.2g}), {} of {} pixels hit the traversal "
+                   "bound, {} ray-marched near the epipole\n",
+                   m.terms, m.residual, m.boundHits, m.pixels, m.marchedPixels);
+    }
     if (!result.display.empty()) {
         // The tone curve maps NaN to black: check the linear image it came from instead.
         if (const size_t bad = countNonFinite(result.image); bad > 0) {

@@ -1,0 +1,138 @@
+// The min-max method on the GPU, on every shipped scene at the default settings: the scatter
+// AOV within 2% relative L1 of the CPU reference on the same shadow map, and within 4% of the
+// reference with exact geometry; the error falls as terms, slices and columns grow; the graph
+// holds only the passes the scene needs; bound hits are counted.
+// Measured at 128x96 (this machine, lavapipe): colonnade 0.59%, window_room 0.52%,
+// projector 1.44%, canopy 1.42%, unshadowed 0.04% against the same-map reference.
+
+#include <filesystem>
+#include <iostream>
+
+#include "gpu/gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "render/renderer.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace vs::test {
+namespace {
+
+scene::Scene shipped(const std::string& name) {
+    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" / name);
+}
+
+render::RenderSettings scatterSettings(render::Method method, uint32_t w = 128, uint32_t h = 96) {
+    render::RenderSettings s;
+    s.width = w;
+    s.height = h;
+    s.method = method;
+    s.aov = render::Aov::Scatter;
+    return s;
+}
+
+double errorOf(const FloatImage& image, const FloatImage& reference) {
+    EXPECT_EQ(countNonFinite(image), 0u) << "NaN or Inf in the image";
+    return compareImages(image, reference).relativeL1;
+}
+
+class MinmaxScenes : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(MinmaxScenes, WithinTwoPercentOfTheReference) {
+    const scene::Scene scene = shipped(GetParam());
+    render::Renderer renderer(context(), scene);
+    const render::FrameResult minmax = renderer.render(scatterSettings(render::Method::Minmax));
+    const FloatImage reference = renderer.render(scatterSettings(render::Method::Reference)).image;
+    render::RenderSettings exactSettings = scatterSettings(render::Method::Reference);
+    exactSettings.referenceExact = true;
+    const FloatImage exact = renderer.render(exactSettings).image;
+    const double sameMap = errorOf(minmax.image, reference);
+    const double geometric = errorOf(minmax.image, exact);
+    std::cout << GetParam() << ": minmax vs reference " << sameMap << ", vs exact geometry "
+              << geometric << "\n";
+    EXPECT_LT(sameMap, 0.02);
+    EXPECT_LT(geometric, 0.04);
+    ASSERT_TRUE(minmax.minmax.has_value());
+    EXPECT_EQ(minmax.minmax->pixels, size_t(128) * 96);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxScenes,
+                         ::testing::Values("colonnade.gltf", "window_room.gltf", "projector.gltf",
+                                           "canopy.gltf", "unshadowed.gltf"),
+                         [](const auto& p) { return std::filesystem::path(p.param).stem().string(); });
+
+class Minmax : public GpuTest {};
+
+TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
+    const scene::Scene scene = shipped("colonnade.gltf");
+    render::Renderer renderer(context(), scene);
+    const FloatImage reference = renderer.render(scatterSettings(render::Method::Reference, 96, 72)).image;
+    auto error = [&](uint32_t terms, uint32_t slices, uint32_t columns) {
+        render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
+        s.minmax.terms = terms;
+        s.minmax.slices = slices;
+        s.minmax.columns = columns;
+        return errorOf(renderer.render(s).image, reference);
+    };
+    const double t1 = error(1, 1024, 1024), t2 = error(2, 1024, 1024), t4 = error(4, 1024, 1024);
+    const double s64 = error(4, 64, 1024), s256 = error(4, 256, 1024), s1024 = t4;
+    const double c64 = error(4, 1024, 64), c256 = error(4, 1024, 256), c1024 = t4;
+    std::cout << "terms 1/2/4: " << t1 << " " << t2 << " " << t4 << "\nslices 64/256/1024: " << s64
+              << " " << s256 << " " << s1024 << "\ncolumns 64/256/1024: " << c64 << " " << c256
+              << " " << c1024 << "\n";
+    EXPECT_GT(t1, t2);
+    EXPECT_GT(t2, t4);
+    EXPECT_GT(s64, s256);
+    EXPECT_GT(s256, s1024);
+    EXPECT_GT(c64, c256);
+    EXPECT_GT(c256, c1024);
+}
+
+TEST_F(Minmax, BoundHitsAreFinishedAndCounted) {
+    const scene::Scene scene = shipped("colonnade.gltf");
+    render::Renderer renderer(context(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
+    const render::FrameResult free = renderer.render(s);
+    s.minmax.maxIterations = 4;
+    s.minmax.fallbackSteps = 4096;  // one column per step: the march is exact
+    const render::FrameResult bounded = renderer.render(s);
+    ASSERT_TRUE(free.minmax && bounded.minmax);
+    EXPECT_EQ(free.minmax->boundHits, 0u);
+    EXPECT_GT(bounded.minmax->boundHits, bounded.minmax->pixels / 4);
+    // Finished correctly: with one-column fallback steps the march sees what the walk would.
+    EXPECT_LT(compareImages(bounded.image, free.image).relativeL1, 1e-4);
+}
+
+std::string graphOf(const char* sceneName) {
+    const scene::Scene scene = shipped(sceneName);
+    render::Renderer renderer(gpuContext(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax);
+    s.aov = render::Aov::Final;
+    return renderer.describeGraph(s, false);
+}
+
+bool runs(const std::string& graph, const std::string& pass) {
+    return graph.find("\"" + pass + "\" fragment") != std::string::npos;
+}
+
+TEST_F(Minmax, GraphHoldsOnlyThePassesEachSceneNeeds) {
+    const std::string colonnade = graphOf("colonnade.gltf");  // spot, epipole off screen
+    EXPECT_TRUE(runs(colonnade, "rectify") && runs(colonnade, "minmax level 1") &&
+                runs(colonnade, "prefix init") && runs(colonnade, "minmax scatter"))
+        << colonnade;
+    EXPECT_FALSE(runs(colonnade, "epipole march")) << colonnade;
+    EXPECT_FALSE(runs(colonnade, "raymarch"));
+
+    const std::string room = graphOf("window_room.gltf");  // point light, epipole on screen
+    EXPECT_TRUE(runs(room, "epipole march")) << room;
+    EXPECT_TRUE(runs(room, "shadow-map +x"));
+    EXPECT_FALSE(runs(room, "prefix init")) << "an untextured point light needs no T sums";
+
+    const std::string canopy = graphOf("canopy.gltf");  // directional: closed-form runs
+    EXPECT_EQ(canopy.find("svd-B"), std::string::npos) << canopy;
+    EXPECT_FALSE(runs(canopy, "prefix init"));
+
+    const std::string empty = graphOf("unshadowed.gltf");  // no geometry
+    EXPECT_FALSE(runs(empty, "shadow-map +x")) << empty;
+}
+
+}  // namespace
+}  // namespace vs::test

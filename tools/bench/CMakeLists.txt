@@ -1,0 +1,9 @@
+# volshadow-bench: min-max against ray marching at equal error (docs/results.md). A program to
+# run by hand, not a test: it takes minutes on lavapipe and its output is a measurement.
+add_executable(volshadow-bench main.cpp bench.cpp report.cpp)
+target_compile_definitions(volshadow-bench PRIVATE
+  VOLSHADOW_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(volshadow-bench PRIVATE volshadow_engine CLI11::CLI11 volshadow_warnings)
+if(VOLSHADOW_TIDY_COMMAND)
+  set_target_properties(volshadow-bench PROPERTIES CXX_CLANG_TIDY "${VOLSHADOW_TIDY_COMMAND}")
+endif()

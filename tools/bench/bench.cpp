@@ -1,0 +1,148 @@
+#include "bench.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "image/compare.hpp"
+#include "render/renderer.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace vs::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+MethodTiming summarise(std::vector<vk::PassTime> passes) {
+    MethodTiming timing;
+    for (const vk::PassTime& pass : passes) {
+        timing.frameMs += pass.ms;
+        if (isScatterPass(pass.name)) {
+            timing.scatterMs += pass.ms;
+        }
+    }
+    timing.passes = std::move(passes);
+    return timing;
+}
+
+/// relative L1 of `image` against `reference`; a NaN or infinity anywhere makes it +inf, which
+/// no error target accepts.
+double relativeError(const FloatImage& image, const FloatImage& reference) {
+    return compareImages(image, reference).relativeL1;
+}
+
+}  // namespace
+
+bool isScatterPass(const std::string& name) {
+    return name == "rectify" || name.starts_with("minmax level ") ||
+           name.starts_with("prefix init") || name.starts_with("prefix step ") ||
+           name == "minmax scatter" || name == "epipole march" || name == "raymarch";
+}
+
+SceneResult measureScene(vk::Context& context, const std::filesystem::path& file,
+                         const BenchConfig& config, const LogFn& log) {
+    const scene::Scene scene = scene::loadScene(file);
+    if (!scene.medium) {
+        // Nothing scatters: both methods render black and there is no ratio to measure.
+        fail("{}: the scene has no medium, so there is no scattering to compare", file.string());
+    }
+    SceneResult result;
+    result.name = file.stem().string();
+    result.light = scene::toString(scene.light.type);
+    render::Renderer renderer(context, scene);
+
+    render::RenderSettings errorSettings;
+    errorSettings.width = config.errorSize.width;
+    errorSettings.height = config.errorSize.height;
+    errorSettings.shadowSize = config.shadowSize;
+    errorSettings.aov = render::Aov::Scatter;
+
+    Clock::time_point start = Clock::now();
+    render::RenderSettings s = errorSettings;
+    s.method = render::Method::Reference;
+    const FloatImage reference = renderer.render(s).image;
+    result.referenceSeconds = secondsSince(start);
+    log(fmt::format("{}: reference {}x{} in {:.1f} s", result.name, s.width, s.height,
+                    result.referenceSeconds));
+
+    s.method = render::Method::Minmax;
+    result.minmaxError = relativeError(renderer.render(s).image, reference);
+    log(fmt::format("{}: minmax error {:.4g}", result.name, result.minmaxError));
+    if (!std::isfinite(result.minmaxError)) {
+        fail("{}: the min-max image has NaN or infinite samples (or the reference is black)",
+             result.name);
+    }
+
+    start = Clock::now();
+    std::map<uint32_t, double> errors;  // the bisection revisits the bracket's ends
+    auto errorAt = [&](uint32_t steps) {
+        if (const auto found = errors.find(steps); found != errors.end()) {
+            return found->second;
+        }
+        render::RenderSettings march = errorSettings;
+        march.method = render::Method::Raymarch;
+        march.steps = steps;
+        const Clock::time_point trialStart = Clock::now();
+        const double error = relativeError(renderer.render(march).image, reference);
+        errors.emplace(steps, error);
+        result.trials.push_back({steps, error});
+        log(fmt::format("{}: raymarch {:>5} steps: error {:.4g} ({:.1f} s)", result.name, steps,
+                        error, secondsSince(trialStart)));
+        return error;
+    };
+    // Doubling brackets the answer between a failing and a passing count; bisection then finds
+    // the boundary, assuming the error falls with the steps (it does, up to a shadow edge's
+    // aliasing, which can make the found count a few steps off the true first crossing).
+    uint32_t steps = config.minSteps;
+    uint32_t failing = 0;
+    while (errorAt(steps) > result.minmaxError && steps < config.maxSteps) {
+        failing = steps;
+        steps = std::min(steps * 2, config.maxSteps);
+    }
+    result.reached = errorAt(steps) <= result.minmaxError;
+    result.atFloor = result.reached && failing == 0;
+    if (result.reached && failing > 0) {
+        uint32_t passing = steps;
+        while (passing - failing > 1) {
+            const uint32_t middle = failing + (passing - failing) / 2;
+            if (errorAt(middle) <= result.minmaxError) {
+                passing = middle;
+            } else {
+                failing = middle;
+            }
+        }
+        steps = passing;
+    }
+    result.raymarchSteps = steps;
+    result.raymarchError = errorAt(steps);
+    result.searchSeconds = secondsSince(start);
+
+    // The timed frames render the final image, so "frame" is everything a frame does:
+    // shadow map, camera, scattering and composite.
+    render::RenderSettings timed;
+    timed.width = config.timingSize.width;
+    timed.height = config.timingSize.height;
+    timed.shadowSize = config.shadowSize;
+    timed.aov = render::Aov::Final;
+    timed.method = render::Method::Minmax;
+    result.minmax = summarise(renderer.render(timed, config.frames).passes);
+    log(fmt::format("{}: minmax {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
+                    timed.width, timed.height, result.minmax.scatterMs, result.minmax.frameMs));
+    timed.method = render::Method::Raymarch;
+    timed.steps = result.raymarchSteps;
+    result.raymarch = summarise(renderer.render(timed, config.frames).passes);
+    log(fmt::format("{}: raymarch {} steps {}x{}: scatter {:.1f} ms, frame {:.1f} ms",
+                    result.name, timed.steps, timed.width, timed.height,
+                    result.raymarch.scatterMs, result.raymarch.frameMs));
+    return result;
+}
+
+}  // namespace vs::bench

@@ -1,0 +1,77 @@
+#pragma once
+// Min-max against ray marching at equal error, one scene at a time: the error of each method
+// against the CPU reference, the fewest ray-march steps that reach min-max's error, and the GPU
+// time of both at the timing resolution.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vk/gpu_timer.hpp"
+
+namespace vs::vk {
+class Context;
+}
+
+namespace vs::bench {
+
+struct Size {
+    uint32_t width = 0;
+    uint32_t height = 0;
+};
+
+struct BenchConfig {
+    /// Error images are small because the CPU reference costs about 1 ms per pixel with a
+    /// shadow map on lavapipe's machine: 128x128 is ~16 s per scene, 512x512 would be minutes.
+    Size errorSize{128, 128};
+    Size timingSize{512, 512};
+    /// One map for everything: the reference reads the GPU's map, so the error measures the
+    /// integration alone, and the timed frames use the map the error was measured with.
+    uint32_t shadowSize = 1024;
+    uint32_t frames = 5;  ///< timed frames after the warm-up; the median is reported
+    uint32_t minSteps = 8;
+    uint32_t maxSteps = 16384;
+};
+
+/// One ray-march evaluation of the step search.
+struct StepsTrial {
+    uint32_t steps = 0;
+    double error = 0.0;
+};
+
+struct MethodTiming {
+    std::vector<vk::PassTime> passes;  ///< median per pass over the timed frames
+    double scatterMs = 0.0;            ///< the volumetric passes only (isScatterPass)
+    double frameMs = 0.0;              ///< every pass of the frame
+};
+
+struct SceneResult {
+    std::string name;   ///< file stem, e.g. "colonnade"
+    std::string light;  ///< light type, e.g. "spot"
+    double minmaxError = 0.0;
+    /// Fewest steps whose error is <= minmaxError; maxSteps when `reached` is false.
+    uint32_t raymarchSteps = 0;
+    bool reached = false;   ///< some step count up to maxSteps reached minmax's error
+    bool atFloor = false;   ///< minSteps already did: fewer steps were not tried
+    double raymarchError = 0.0;
+    std::vector<StepsTrial> trials;  ///< in the order they ran
+    MethodTiming minmax;
+    MethodTiming raymarch;
+    double referenceSeconds = 0.0;  ///< wall time of the CPU reference, for planning runs
+    double searchSeconds = 0.0;     ///< wall time of the step search
+};
+
+/// The passes counted as the scattering part: min-max's rectify .. epipole march (levels and
+/// prefix sums included) and the ray march. Shadow map, camera and composite are not.
+bool isScatterPass(const std::string& name);
+
+/// Progress lines for a person watching a run of several minutes.
+using LogFn = std::function<void(const std::string&)>;
+
+/// Measures one scene. Throws vs::Error when a render fails.
+SceneResult measureScene(vk::Context& context, const std::filesystem::path& file,
+                         const BenchConfig& config, const LogFn& log);
+
+}  // namespace vs::bench

@@ -1,0 +1,151 @@
+#include "report.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace vs::bench {
+
+namespace {
+
+std::string percent(double relative) { return fmt::format("{:.3g}%", relative * 100.0); }
+
+std::string stepsCell(const SceneResult& r) {
+    if (!r.reached) {
+        return fmt::format("> {} (not reached)", r.raymarchSteps);
+    }
+    // The search starts at minSteps, so reaching it there only bounds the answer.
+    return r.atFloor ? fmt::format("<= {}", r.raymarchSteps) : fmt::format("{}", r.raymarchSteps);
+}
+
+std::string ratioCell(double raymarchMs, double minmaxMs, bool lowerBound) {
+    return fmt::format("{}{:.1f}x", lowerBound ? ">= " : "", raymarchMs / minmaxMs);
+}
+
+std::optional<double> passMs(const MethodTiming& timing, const std::string& name) {
+    for (const vk::PassTime& pass : timing.passes) {
+        if (pass.name == name) {
+            return pass.ms;
+        }
+    }
+    return std::nullopt;
+}
+
+/// Every min-max pass name of every scene, each scene's order kept: a pass only one scene has
+/// (a cube face, the prefix sums of a spot light) goes after that scene's previous pass.
+std::vector<std::string> passRows(const std::vector<SceneResult>& results) {
+    std::vector<std::string> rows;
+    for (const SceneResult& r : results) {
+        auto insertAt = rows.begin();
+        for (const vk::PassTime& pass : r.minmax.passes) {
+            auto found = std::find(rows.begin(), rows.end(), pass.name);
+            if (found == rows.end()) {
+                found = rows.insert(insertAt, pass.name);
+            }
+            insertAt = found + 1;
+        }
+    }
+    return rows;
+}
+
+nlohmann::json timingJson(const MethodTiming& timing) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const vk::PassTime& pass : timing.passes) {
+        passes.push_back({{"name", pass.name}, {"ms", pass.ms}, {"scatter", isScatterPass(pass.name)}});
+    }
+    return {{"passes", passes}, {"scatter_ms", timing.scatterMs}, {"frame_ms", timing.frameMs}};
+}
+
+}  // namespace
+
+std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& results) {
+    const BenchConfig& c = info.config;
+    std::string out;
+    out += fmt::format("Device: {}\n\n    {}\n\n", info.device, info.command);
+    out += fmt::format(
+        "Error: relative L1 of the scatter AOV at {}x{} against the CPU reference on the same "
+        "{} shadow map. Time: GPU ms at {}x{}, {} shadow map, median of {} frames after a "
+        "warm-up frame.\n\n",
+        c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
+        c.timingSize.height, c.shadowSize, c.frames);
+    out += "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
+           "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame |\n";
+    out += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const SceneResult& r : results) {
+        out += fmt::format("| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} |\n",
+                           r.name, r.light, percent(r.minmaxError), stepsCell(r),
+                           percent(r.raymarchError), r.minmax.scatterMs, r.minmax.frameMs,
+                           r.raymarch.scatterMs, r.raymarch.frameMs,
+                           ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
+                           ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached));
+    }
+
+    out += fmt::format("\nMin-max GPU ms per pass at {}x{} (* = scattering part):\n\n",
+                       c.timingSize.width, c.timingSize.height);
+    out += "| pass |";
+    std::string rule = "| --- |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |", r.name);
+        rule += " ---: |";
+    }
+    out += "\n" + rule + "\n";
+    for (const std::string& name : passRows(results)) {
+        out += fmt::format("| {}{} |", name, isScatterPass(name) ? " *" : "");
+        for (const SceneResult& r : results) {
+            const std::optional<double> ms = passMs(r.minmax, name);
+            out += ms ? fmt::format(" {:.2f} |", *ms) : std::string(" - |");
+        }
+        out += "\n";
+    }
+    out += "| scattering part |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {:.2f} |", r.minmax.scatterMs);
+    }
+    out += "\n| frame |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {:.2f} |", r.minmax.frameMs);
+    }
+    out += "\n";
+    return out;
+}
+
+std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& results) {
+    const BenchConfig& c = info.config;
+    nlohmann::json scenes = nlohmann::json::array();
+    for (const SceneResult& r : results) {
+        nlohmann::json trials = nlohmann::json::array();
+        for (const StepsTrial& t : r.trials) {
+            trials.push_back({{"steps", t.steps}, {"error", t.error}});
+        }
+        scenes.push_back({{"scene", r.name},
+                          {"light", r.light},
+                          {"minmax_error", r.minmaxError},
+                          {"raymarch_steps", r.raymarchSteps},
+                          {"raymarch_steps_reached", r.reached},
+                          {"raymarch_steps_at_search_floor", r.atFloor},
+                          {"raymarch_error", r.raymarchError},
+                          {"step_search", trials},
+                          {"minmax", timingJson(r.minmax)},
+                          {"raymarch", timingJson(r.raymarch)},
+                          {"ratio_scatter", r.raymarch.scatterMs / r.minmax.scatterMs},
+                          {"ratio_frame", r.raymarch.frameMs / r.minmax.frameMs},
+                          {"reference_seconds", r.referenceSeconds},
+                          {"step_search_seconds", r.searchSeconds}});
+    }
+    const nlohmann::json json{
+        {"device", info.device},
+        {"command", info.command},
+        {"error_metric", "relative L1 of the scatter AOV against the CPU reference"},
+        {"error_size", {c.errorSize.width, c.errorSize.height}},
+        {"timing_size", {c.timingSize.width, c.timingSize.height}},
+        {"shadow_size", c.shadowSize},
+        {"frames", c.frames},
+        {"statistic", "median after a warm-up frame"},
+        {"step_search", {{"min", c.minSteps}, {"max", c.maxSteps}}},
+        {"scenes", scenes}};
+    return json.dump(2) + "\n";
+}
+
+}  // namespace vs::bench
