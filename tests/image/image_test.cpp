@@ -67,6 +67,16 @@ const ImageCase kCases[] = {
     {"unshadowed.gltf", render::Method::Raymarch, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
     {"unshadowed.gltf", render::Method::Raymarch, render::Aov::Scatter, fg::PassForm::Compute, 256, 192, kGpuBound},
     {"unshadowed.gltf", render::Method::Reference, render::Aov::Scatter, fg::PassForm::Fragment, 128, 96, kReferenceBound},
+    {"colonnade.gltf", render::Method::Minmax, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"colonnade.gltf", render::Method::Minmax, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"window_room.gltf", render::Method::Minmax, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"window_room.gltf", render::Method::Minmax, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"projector.gltf", render::Method::Minmax, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"projector.gltf", render::Method::Minmax, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"canopy.gltf", render::Method::Minmax, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"canopy.gltf", render::Method::Minmax, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"unshadowed.gltf", render::Method::Minmax, render::Aov::Scatter, fg::PassForm::Fragment, 256, 192, kGpuBound},
+    {"unshadowed.gltf", render::Method::Minmax, render::Aov::Final, fg::PassForm::Fragment, 256, 192, kGpuBound},
     {"unshadowed.gltf", render::Method::Reference, render::Aov::Transmittance, fg::PassForm::Fragment, 128, 96, kReferenceBound},
 };
 
