@@ -259,10 +259,12 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
                 report.residual = impl.minmax->tables->maxResidual;
             }
             report.pixels = size_t(settings.width) * settings.height;
+            report.status.resize(report.pixels);
             for (size_t p = 0; p < report.pixels; ++p) {
                 const float status = scatter[p * 4 + 3];  // 1 traversed, 2 bound hit, 0 marched
-                report.boundHits += status > 1.5f ? 1 : 0;
-                report.marchedPixels += status < 0.5f ? 1 : 0;
+                report.status[p] = status > 1.5f ? 2 : status > 0.5f ? 1 : 0;
+                report.boundHits += report.status[p] == 2 ? 1 : 0;
+                report.marchedPixels += report.status[p] == 0 ? 1 : 0;
             }
             result.minmax = report;
         }

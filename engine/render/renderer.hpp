@@ -29,6 +29,8 @@ struct MinmaxReport {
     size_t pixels = 0;            ///< pixels of the image
     size_t boundHits = 0;         ///< traversals that reached --max-iterations (finished by a march)
     size_t marchedPixels = 0;     ///< pixels ray-marched near the epipole
+    /// Per pixel, row 0 at the top: 1 traversed, 2 traversal hit the bound, 0 ray-marched.
+    std::vector<uint8_t> status;
 };
 
 struct FrameResult {

@@ -101,6 +101,48 @@ TEST_F(Minmax, BoundHitsAreFinishedAndCounted) {
     EXPECT_LT(compareImages(bounded.image, free.image).relativeL1, 1e-4);
 }
 
+// The switch to ray marching near the epipole must not leave a seam: the traversed pixels
+// next to the marched disc are no worse than the rest of the image.
+TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
+    const scene::Scene scene = shipped("window_room.gltf");  // the light through the window
+    render::Renderer renderer(context(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax, 128, 96);
+    s.minmax.epipoleAngle = 0.08;  // a disc wide enough to have a ring around it
+    const render::FrameResult minmax = renderer.render(s);
+    const FloatImage reference = renderer.render(scatterSettings(render::Method::Reference, 128, 96)).image;
+    ASSERT_TRUE(minmax.minmax);
+    const std::vector<uint8_t>& status = minmax.minmax->status;
+    ASSERT_GT(minmax.minmax->marchedPixels, 20u);
+    std::vector<uint8_t> ring(status.size(), 0), rest(status.size(), 0), marched(status.size(), 0);
+    constexpr int kRing = 3;
+    for (int y = 0; y < 96; ++y) {
+        for (int x = 0; x < 128; ++x) {
+            const size_t i = size_t(y) * 128 + x;
+            marched[i] = status[i] == 0;
+            if (status[i] == 0) {
+                continue;
+            }
+            bool nearDisc = false;
+            for (int dy = -kRing; dy <= kRing; ++dy) {
+                for (int dx = -kRing; dx <= kRing; ++dx) {
+                    const int xx = x + dx, yy = y + dy;
+                    nearDisc |= xx >= 0 && yy >= 0 && xx < 128 && yy < 96 &&
+                                status[size_t(yy) * 128 + xx] == 0;
+                }
+            }
+            (nearDisc ? ring : rest)[i] = 1;
+        }
+    }
+    const double ringError = compareImages(minmax.image, reference, ring).relativeL1;
+    const double restError = compareImages(minmax.image, reference, rest).relativeL1;
+    const double discError = compareImages(minmax.image, reference, marched).relativeL1;
+    std::cout << "epipole switch: marched disc " << discError << ", ring " << ringError
+              << ", rest " << restError << "\n";
+    EXPECT_LT(discError, 0.02) << "the march near the light";
+    EXPECT_LT(ringError, 0.02) << "the min-max pixels next to the switch";
+    EXPECT_LT(std::abs(ringError - discError), 0.02) << "a step in error across the switch";
+}
+
 std::string graphOf(const char* sceneName) {
     const scene::Scene scene = shipped(sceneName);
     render::Renderer renderer(gpuContext(), scene);
