@@ -82,3 +82,8 @@ add_test(NAME cli.volshadow
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" $<TARGET_FILE:volshadow>
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
+
+# Formatting is checked, not hoped for.
+add_test(NAME lint.clang_format
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(lint.clang_format PROPERTIES LABELS unit)

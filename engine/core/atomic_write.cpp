@@ -27,7 +27,7 @@ std::string osReason(int error) {
 
 /// Closes a POSIX descriptor on every path out of a scope.
 class FileDescriptor {
-  public:
+public:
     explicit FileDescriptor(int fd) : fd_(fd) {}
     FileDescriptor(const FileDescriptor&) = delete;
     FileDescriptor& operator=(const FileDescriptor&) = delete;
@@ -44,7 +44,7 @@ class FileDescriptor {
         return result;
     }
 
-  private:
+private:
     int fd_;
 };
 

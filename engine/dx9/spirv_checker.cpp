@@ -97,7 +97,7 @@ struct TextureBinding {
 };
 
 class Checker {
-  public:
+public:
     Checker(std::string_view name, const Module& module) : module_(module) {
         report_.shader = std::string(name);
     }
@@ -113,7 +113,7 @@ class Checker {
         return std::move(report_);
     }
 
-  private:
+private:
     void add(const Rule& rule, std::string detail) {
         report_.violations.push_back(
             {fmt::format("{}: {}", rule.id, rule.sentence), std::move(detail)});

@@ -39,7 +39,7 @@ struct Instruction {
 };
 
 class Module {
-  public:
+public:
     /// Parses and validates (Vulkan 1.3 rules) `words`; throws vs::Error naming `shaderName`
     /// and the library's diagnostic when the module is malformed or invalid.
     static Module parse(std::string_view shaderName, std::span<const uint32_t> words);
@@ -63,7 +63,7 @@ class Module {
     /// messages only: the checker never decides anything from this text.
     std::string disassemble(const Instruction& instruction) const;
 
-  private:
+private:
     struct Decoration {
         spv::Decoration decoration;
         uint32_t literal;

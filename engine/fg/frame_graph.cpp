@@ -126,7 +126,7 @@ const Plan& compiledPlan(const FrameGraph::Impl& impl, const char* call) {
 }
 
 class ExecuteContext final : public PassContext {
-  public:
+public:
     ExecuteContext(const Declarations& decl, const PassNode& pass, VkCommandBuffer cmd,
                    const std::function<const PhysicalImage*(uint32_t)>& physical)
         : decl_(decl), pass_(pass), cmd_(cmd), physical_(physical) {}
@@ -146,7 +146,7 @@ class ExecuteContext final : public PassContext {
         return *physical_(handle.id);
     }
 
-  private:
+private:
     const Declarations& decl_;
     const PassNode& pass_;
     VkCommandBuffer cmd_;

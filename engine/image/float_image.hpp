@@ -38,7 +38,7 @@ struct FloatImage {
     static FloatImage make(uint32_t width, uint32_t height, std::vector<std::string> channelNames,
                            float fill = 0.0f);
 
-  private:
+private:
     [[noreturn]] void failOutOfRange(uint32_t x, uint32_t y, uint32_t c) const;
 };
 

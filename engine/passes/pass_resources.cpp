@@ -14,10 +14,14 @@ ShadowVariant shadowVariantFor(const scene::Scene& scene) {
 
 const char* shaderSuffix(ShadowVariant variant) {
     switch (variant) {
-        case ShadowVariant::Map2D: return "2d";
-        case ShadowVariant::Map2DTextured: return "2d_textured";
-        case ShadowVariant::Cube: return "cube";
-        case ShadowVariant::None: return "unshadowed";
+        case ShadowVariant::Map2D:
+            return "2d";
+        case ShadowVariant::Map2DTextured:
+            return "2d_textured";
+        case ShadowVariant::Cube:
+            return "cube";
+        case ShadowVariant::None:
+            return "unshadowed";
     }
     return "2d";
 }

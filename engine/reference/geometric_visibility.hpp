@@ -15,7 +15,7 @@
 namespace vs::reference {
 
 class GeometricVisibility final : public Visibility {
-  public:
+public:
     GeometricVisibility(const scene::Light& light, std::shared_ptr<const TriangleBvh> bvh);
 
     /// A segment from `point` to the light (a ray along -direction for a directional light)
@@ -33,7 +33,7 @@ class GeometricVisibility final : public Visibility {
     std::vector<Interval> shadowIntervals(const glm::dvec3& origin, const glm::dvec3& dir,
                                           double distance) const;
 
-  private:
+private:
     std::vector<Interval> lineShadows(const glm::dvec3& origin, const glm::dvec3& dir,
                                       double distance) const;
 

@@ -36,7 +36,7 @@ glm::dvec3 sampleProjectorTexture(const scene::Texture& texture, double u, doubl
 
 /// Everything about the scene's light that the integrand needs, prepared once.
 class LightModel {
-  public:
+public:
     explicit LightModel(const scene::Scene& scene);
 
     const scene::Light& light() const { return light_; }
@@ -66,7 +66,7 @@ class LightModel {
     double cosInner() const { return cosInner_; }
     double cosOuter() const { return cosOuter_; }
 
-  private:
+private:
     scene::Light light_;
     double cosInner_ = 1.0;
     double cosOuter_ = 0.0;

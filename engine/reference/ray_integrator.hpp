@@ -45,7 +45,7 @@ struct RayIntegral {
 
 /// Prepared once per scene and options; integrate() is const and thread-safe.
 class RayIntegrator {
-  public:
+public:
     RayIntegrator(const scene::Scene& scene, const IntegratorOptions& options);
 
     /// `dir` is normalised here; `distance` >= 0 is where the ray ends (first surface or far
@@ -55,7 +55,7 @@ class RayIntegrator {
 
     const LightModel& lightModel() const { return light_; }
 
-  private:
+private:
     LightModel light_;
     IntegratorOptions options_;
     glm::dvec3 sigmaS_{0.0};

@@ -18,7 +18,7 @@ struct Triangle {
 };
 
 class TriangleBvh {
-  public:
+public:
     explicit TriangleBvh(std::vector<Triangle> triangles);
     /// All triangles of `scene` (world space vertices, every draw range).
     static TriangleBvh fromScene(const scene::Scene& scene);
@@ -67,7 +67,7 @@ class TriangleBvh {
         }
     }
 
-  private:
+private:
     static constexpr int kMaxDepth = 60;
 
     struct Node {

@@ -24,7 +24,7 @@ struct Interval {
 };
 
 class Visibility {
-  public:
+public:
     virtual ~Visibility() = default;
 
     /// Whether `point` sees the light.
@@ -48,7 +48,7 @@ class Visibility {
 
 /// No occluders: every point sees the light.
 class AlwaysLit final : public Visibility {
-  public:
+public:
     bool lit(const glm::dvec3&) const override { return true; }
     std::optional<std::vector<Interval>> litIntervals(const glm::dvec3&, const glm::dvec3&,
                                                       double distance) const override {
@@ -58,7 +58,7 @@ class AlwaysLit final : public Visibility {
 
 /// The read-back shadow map, tested exactly as the GPU does (scene::litByShadowMap).
 class ShadowMapVisibility final : public Visibility {
-  public:
+public:
     /// `texels`: faces * size * size distances, the layout of scene/light_projection.hpp.
     ShadowMapVisibility(scene::LightProjection projection, uint32_t size,
                         std::vector<float> texels);
@@ -71,7 +71,7 @@ class ShadowMapVisibility final : public Visibility {
     const scene::LightProjection& projection() const { return projection_; }
     uint32_t size() const { return size_; }
 
-  private:
+private:
     scene::LightProjection projection_;
     uint32_t size_ = 0;
     std::vector<float> texels_;

@@ -57,8 +57,8 @@ FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::LightPro
     u.lightIntensity = glm::vec4(glm::vec3(l.intensity), l.texture ? 1.0f : 0.0f);
     u.shadowParams = glm::vec4(float(shadowSize), float(light.depthRange), float(light.radius),
                                float(scene::kShadowRelativeBias));
-    u.shadowOrigin = glm::vec4(glm::vec3(light.origin),
-                               float(scene::kShadowAbsoluteBias * light.depthRange));
+    u.shadowOrigin =
+        glm::vec4(glm::vec3(light.origin), float(scene::kShadowAbsoluteBias * light.depthRange));
     const scene::Medium medium = scene.medium.value_or(scene::Medium{});
     u.sigmaS = glm::vec4(glm::vec3(medium.sigmaS), float(medium.g));
     u.sigmaT = glm::vec4(glm::vec3(medium.sigmaT()), float(marchSteps));

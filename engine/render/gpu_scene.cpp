@@ -10,9 +10,9 @@ namespace {
 
 std::unique_ptr<vk::Image> uploadTexture(vk::Context& context, uint32_t width, uint32_t height,
                                          std::span<const float> rgba) {
-    auto image = std::make_unique<vk::Image>(
-        context, fg::ImageDesc{.width = width, .height = height},
-        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    auto image =
+        std::make_unique<vk::Image>(context, fg::ImageDesc{.width = width, .height = height},
+                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
     vk::uploadImage(context, *image, std::as_bytes(rgba), fg::access::kSampledFragment);
     return image;
 }

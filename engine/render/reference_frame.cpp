@@ -37,17 +37,19 @@ FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& pro
     reference::IntegratorOptions options;
     options.relativeTolerance = in.settings.referenceTolerance;
     reference::ReferenceImages images = reference::renderReference(
-        in.scene, w, h, surfaces, *visibility, options,
-        [&progress](uint32_t done, uint32_t total) {
+        in.scene, w, h, surfaces, *visibility, options, [&progress](uint32_t done, uint32_t total) {
             if (progress) {
                 progress(done, total);
             }
         });
 
     switch (in.settings.aov) {
-        case Aov::Scatter: return std::move(images.scatter);
-        case Aov::Transmittance: return std::move(images.transmittance);
-        case Aov::Final: break;
+        case Aov::Scatter:
+            return std::move(images.scatter);
+        case Aov::Transmittance:
+            return std::move(images.transmittance);
+        case Aov::Final:
+            break;
     }
     FloatImage out = std::move(images.scatter);
     for (size_t p = 0; p < size_t(w) * h; ++p) {

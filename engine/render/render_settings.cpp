@@ -9,18 +9,24 @@ namespace vs::render {
 
 const char* toString(Method method) {
     switch (method) {
-        case Method::Raymarch: return "raymarch";
-        case Method::Reference: return "reference";
-        case Method::Minmax: return "minmax";
+        case Method::Raymarch:
+            return "raymarch";
+        case Method::Reference:
+            return "reference";
+        case Method::Minmax:
+            return "minmax";
     }
     return "?";
 }
 
 const char* toString(Aov aov) {
     switch (aov) {
-        case Aov::Final: return "final";
-        case Aov::Scatter: return "scatter";
-        case Aov::Transmittance: return "transmittance";
+        case Aov::Final:
+            return "final";
+        case Aov::Scatter:
+            return "scatter";
+        case Aov::Transmittance:
+            return "transmittance";
     }
     return "?";
 }

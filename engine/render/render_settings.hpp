@@ -29,7 +29,7 @@ struct RenderSettings {
     bool referenceExact = false;
     /// Also tone-map the final AOV on the GPU (the tonemap pass) into display codes.
     bool display = false;
-    float exposure = 1.0f;  ///< of the tone curve (engine/image/tonemap.hpp)
+    float exposure = 1.0f;          ///< of the tone curve (engine/image/tonemap.hpp)
     minmax::MinmaxSettings minmax;  ///< --method minmax
 };
 

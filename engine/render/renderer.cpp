@@ -24,9 +24,9 @@ namespace vs::render {
 
 namespace {
 
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-    VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+constexpr VkImageUsageFlags kOutputUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                           VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 FloatImage rgbFromRgba(const std::vector<float>& rgba, uint32_t width, uint32_t height) {
     FloatImage image = FloatImage::make(width, height, {"R", "G", "B"});
@@ -68,8 +68,12 @@ struct Renderer::Impl {
           linear(c, true),
           frameBuffer(c, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
           pool(c),
-          resources{pipelines,          nearest.handle(), linear.handle(), frameBuffer.handle(),
-                    sizeof(FrameUniforms), gpuScene} {}
+          resources{pipelines,
+                    nearest.handle(),
+                    linear.handle(),
+                    frameBuffer.handle(),
+                    sizeof(FrameUniforms),
+                    gpuScene} {}
 
     /// Images the frame writes that the caller reads back afterwards.
     struct Outputs {
@@ -86,8 +90,9 @@ struct Renderer::Impl {
     }
 
     void writeUniforms(const RenderSettings& settings) {
-        const FrameUniforms uniforms = makeFrameUniforms(
-            scene, projection, settings.width, settings.height, settings.shadowSize, settings.steps);
+        const FrameUniforms uniforms =
+            makeFrameUniforms(scene, projection, settings.width, settings.height,
+                              settings.shadowSize, settings.steps);
         std::memcpy(frameBuffer.mapped(), &uniforms, sizeof(uniforms));
     }
 
@@ -106,16 +111,16 @@ struct Renderer::Impl {
             if (scene.hasGeometry()) {
                 outputs.shadowMap = std::make_unique<vk::Image>(
                     context, passes::shadowMapDesc(projection, settings.shadowSize), kOutputUsage);
-                shadowTarget = graph.importImage("shadow-map (read back)",
-                                                 outputs.shadowMap->physical(),
-                                                 fg::access::kNone, readable);
+                shadowTarget =
+                    graph.importImage("shadow-map (read back)", outputs.shadowMap->physical(),
+                                      fg::access::kNone, readable);
             }
             outputs.surfaceDistance = std::make_unique<vk::Image>(
                 context, fg::ImageDesc{.width = w, .height = h, .format = VK_FORMAT_R32_SFLOAT},
                 kOutputUsage);
-            cameraTargets.surfaceDistance = graph.importImage(
-                "surface-distance (read back)", outputs.surfaceDistance->physical(),
-                fg::access::kNone, readable);
+            cameraTargets.surfaceDistance =
+                graph.importImage("surface-distance (read back)",
+                                  outputs.surfaceDistance->physical(), fg::access::kNone, readable);
             if (settings.aov == Aov::Final) {
                 outputs.surfaceRadiance = std::make_unique<vk::Image>(
                     context, fg::ImageDesc{.width = w, .height = h}, kOutputUsage);
@@ -124,8 +129,8 @@ struct Renderer::Impl {
                     fg::access::kNone, readable);
             }
         } else {
-            outputs.aov = std::make_unique<vk::Image>(context, fg::ImageDesc{.width = w, .height = h},
-                                                      kOutputUsage);
+            outputs.aov = std::make_unique<vk::Image>(
+                context, fg::ImageDesc{.width = w, .height = h}, kOutputUsage);
             aovTarget = graph.importImage(fmt::format("{} (read back)", toString(settings.aov)),
                                           outputs.aov->physical(), fg::access::kNone, readable);
         }
@@ -143,15 +148,17 @@ struct Renderer::Impl {
 
         fg::ImageHandle scatter;
         if (scene.medium) {
-            fg::ImageHandle scatterTarget = settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{};
+            fg::ImageHandle scatterTarget =
+                settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{};
             if (settings.method == Method::Minmax) {
                 minmax = passes::prepareMinmax(context, scene, w, h, settings.minmax);
                 if (!scatterTarget.valid()) {
                     // Read back too: its alpha says which pixels hit the bound or were marched.
                     outputs.scatter = std::make_unique<vk::Image>(
                         context, fg::ImageDesc{.width = w, .height = h}, kOutputUsage);
-                    scatterTarget = graph.importImage("scatter (read back)", outputs.scatter->physical(),
-                                                      fg::access::kNone, readable);
+                    scatterTarget =
+                        graph.importImage("scatter (read back)", outputs.scatter->physical(),
+                                          fg::access::kNone, readable);
                 }
             }
             const VolumetricsInputs inputs{.width = w,
@@ -177,9 +184,9 @@ struct Renderer::Impl {
             targets.transmittance = aovTarget;
         }
         if (settings.aov != Aov::Scatter || !scene.medium) {
-            const passes::CompositeOutputs composite = passes::addCompositePass(
-                graph, resources, w, h, camera.surfaceRadiance, camera.surfaceDistance, scatter,
-                targets);
+            const passes::CompositeOutputs composite =
+                passes::addCompositePass(graph, resources, w, h, camera.surfaceRadiance,
+                                         camera.surfaceDistance, scatter, targets);
             if (displayTarget.valid()) {
                 (void)passes::addTonemapPass(graph, resources, w, h, composite.finalRadiance,
                                              settings.exposure, displayTarget);
@@ -219,8 +226,8 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     validateSettings(settings);
     Impl& impl = *impl_;
     FrameResult result;
-    const bool aovIsEmpty = settings.method != Method::Reference && !impl.scene.medium &&
-                            settings.aov != Aov::Final;
+    const bool aovIsEmpty =
+        settings.method != Method::Reference && !impl.scene.medium && settings.aov != Aov::Final;
     if (aovIsEmpty) {
         // Without a medium nothing scatters and nothing is attenuated: no pass to run.
         const float value = settings.aov == Aov::Transmittance ? 1.0f : 0.0f;
@@ -252,7 +259,8 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
         result.image = rgbFromRgba(aov, settings.width, settings.height);
         if (impl.minmax && impl.scene.medium) {
             const std::vector<float> scatter =
-                outputs.scatter ? vk::readbackFloats(impl.context, *outputs.scatter, readable) : aov;
+                outputs.scatter ? vk::readbackFloats(impl.context, *outputs.scatter, readable)
+                                : aov;
             MinmaxReport report;
             if (impl.minmax->tables) {
                 report.terms = impl.minmax->tables->terms;
@@ -269,7 +277,8 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
             result.minmax = report;
         }
         if (outputs.display) {
-            const std::vector<std::byte> rgba = vk::readbackImage(impl.context, *outputs.display, readable);
+            const std::vector<std::byte> rgba =
+                vk::readbackImage(impl.context, *outputs.display, readable);
             result.display.resize(size_t(settings.width) * settings.height * 3);
             for (size_t p = 0; p < size_t(settings.width) * settings.height; ++p) {
                 for (size_t c = 0; c < 3; ++c) {
@@ -280,13 +289,14 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
         return result;
     }
 
-    ReferenceInputs inputs{.scene = impl.scene,
-                           .projection = impl.projection,
-                           .settings = settings,
-                           .surfaceDistance = vk::readbackFloats(impl.context,
-                                                                 *outputs.surfaceDistance, readable)};
+    ReferenceInputs inputs{
+        .scene = impl.scene,
+        .projection = impl.projection,
+        .settings = settings,
+        .surfaceDistance = vk::readbackFloats(impl.context, *outputs.surfaceDistance, readable)};
     if (outputs.surfaceRadiance) {
-        inputs.surfaceRadiance = vk::readbackFloats(impl.context, *outputs.surfaceRadiance, readable);
+        inputs.surfaceRadiance =
+            vk::readbackFloats(impl.context, *outputs.surfaceRadiance, readable);
     }
     if (outputs.shadowMap) {
         for (uint32_t face = 0; face < impl.projection.faces; ++face) {

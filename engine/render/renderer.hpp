@@ -24,21 +24,21 @@ using ProgressFn = std::function<void(size_t, size_t)>;
 
 /// What the min-max method did in a frame.
 struct MinmaxReport {
-    uint32_t terms = 0;           ///< SVD terms (0 for a directional light)
-    double residual = 0.0;        ///< largest relative SVD residual of the tables
-    size_t pixels = 0;            ///< pixels of the image
-    size_t boundHits = 0;         ///< traversals that reached --max-iterations (finished by a march)
-    size_t marchedPixels = 0;     ///< pixels ray-marched near the epipole
+    uint32_t terms = 0;        ///< SVD terms (0 for a directional light)
+    double residual = 0.0;     ///< largest relative SVD residual of the tables
+    size_t pixels = 0;         ///< pixels of the image
+    size_t boundHits = 0;      ///< traversals that reached --max-iterations (finished by a march)
+    size_t marchedPixels = 0;  ///< pixels ray-marched near the epipole
     /// Per pixel, row 0 at the top: 1 traversed, 2 traversal hit the bound, 0 ray-marched.
     std::vector<uint8_t> status;
 };
 
 struct FrameResult {
-    FloatImage image;                  ///< the requested AOV, channels R,G,B
+    FloatImage image;  ///< the requested AOV, channels R,G,B
     /// With RenderSettings::display on the final AOV: sRGB codes, RGB, row 0 at the top.
     std::vector<uint8_t> display;
-    std::vector<vk::PassTime> passes;  ///< GPU time per pass of the last timed frame
-    std::string graphText;             ///< the compiled graph that ran
+    std::vector<vk::PassTime> passes;    ///< GPU time per pass of the last timed frame
+    std::string graphText;               ///< the compiled graph that ran
     std::optional<MinmaxReport> minmax;  ///< with --method minmax and a medium
 };
 

@@ -52,7 +52,7 @@ struct Totals {
 };
 
 class Flattener {
-  public:
+public:
     Flattener(const Context& ctx, Scene& scene) : ctx_(ctx), scene_(scene) {}
 
     void instance(const NodeInstance& instance, int meshIndex) {
@@ -67,7 +67,7 @@ class Flattener {
         }
     }
 
-  private:
+private:
     void primitive(const NodeInstance& instance, const tinygltf::Primitive& prim,
                    const std::string& field) {
         const int mode = prim.mode < 0 ? kModeTriangles : prim.mode;

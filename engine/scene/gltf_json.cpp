@@ -16,7 +16,7 @@ namespace {
 constexpr std::size_t kMaxDepth = 64;
 
 class PathTracker : public nlohmann::json_sax<Json> {
-  public:
+public:
     explicit PathTracker(uint64_t maxValues) : maxValues_(maxValues) {}
 
     bool null() override { return scalar(); }
@@ -55,7 +55,7 @@ class PathTracker : public nlohmann::json_sax<Json> {
         return out.empty() ? std::string("(document root)") : out;
     }
 
-  private:
+private:
     struct Frame {
         bool array = false;
         std::size_t next = 0;  // index of the element being parsed, for arrays

@@ -43,8 +43,8 @@ glm::mat4 perspective(const glm::dvec3& s, const glm::dvec3& t, const glm::dvec3
                       double far, const glm::dvec3& origin) {
     const double a = far / (far - near);
     const double b = -far * near / (far - near);
-    return clipFromRows(glm::dvec4(s, 0), glm::dvec4(t, 0), glm::dvec4(a * m, b),
-                        glm::dvec4(m, 0), origin);
+    return clipFromRows(glm::dvec4(s, 0), glm::dvec4(t, 0), glm::dvec4(a * m, b), glm::dvec4(m, 0),
+                        origin);
 }
 
 double farthestCorner(const Bounds& bounds, const glm::dvec3& from) {
@@ -95,9 +95,10 @@ LightProjection makeLightProjection(const Scene& scene) {
     p.nearPlane = p.depthRange * 1e-5;
     if (light.type == LightType::Spot) {
         if (light.outerConeAngle > kMaxSpotMapHalfAngle) {
-            fail("{}: spot light outer cone angle {} rad is wider than the {} rad a spot "
-                 "shadow map covers",
-                 scene.source, light.outerConeAngle, kMaxSpotMapHalfAngle);
+            fail(
+                "{}: spot light outer cone angle {} rad is wider than the {} rad a spot "
+                "shadow map covers",
+                scene.source, light.outerConeAngle, kMaxSpotMapHalfAngle);
         }
         p.tanHalf = std::tan(light.outerConeAngle);
         p.faces = 1;
@@ -171,17 +172,16 @@ bool litByShadowMap(const LightProjection& p, uint32_t size, std::span<const flo
         // point light's own position is lit by definition.
         return p.type == LightType::Point;
     }
-    if (p.type == LightType::Directional &&
-        (lookup.texel.x < 0 || lookup.texel.y < 0 || lookup.texel.x >= size ||
-         lookup.texel.y >= size)) {
+    if (p.type == LightType::Directional && (lookup.texel.x < 0 || lookup.texel.y < 0 ||
+                                             lookup.texel.x >= size || lookup.texel.y >= size)) {
         return true;  // the map covers all geometry; beyond it nothing can occlude
     }
     const auto clampIndex = [size](double t) {
         return static_cast<uint32_t>(std::clamp(std::floor(t), 0.0, double(size - 1)));
     };
-    const size_t index = (static_cast<size_t>(lookup.face) * size + clampIndex(lookup.texel.y)) *
-                             size +
-                         clampIndex(lookup.texel.x);
+    const size_t index =
+        (static_cast<size_t>(lookup.face) * size + clampIndex(lookup.texel.y)) * size +
+        clampIndex(lookup.texel.x);
     const double stored = texels[index];
     return lookup.distance <=
            stored * (1.0 + kShadowRelativeBias) + kShadowAbsoluteBias * p.depthRange;

@@ -32,7 +32,7 @@ inline constexpr double kMaxSpotMapHalfAngle = 1.4835298641951802;  // 85 degree
 
 struct LightProjection {
     LightType type = LightType::Point;
-    glm::dvec3 origin{0.0};    ///< light position, or the directional map's start-plane centre
+    glm::dvec3 origin{0.0};     ///< light position, or the directional map's start-plane centre
     glm::dvec3 right{1, 0, 0};  ///< light frame, unit, right-handed: right x up = -forward
     glm::dvec3 up{0, 1, 0};
     glm::dvec3 forward{0, 0, -1};  ///< the direction light travels
@@ -63,8 +63,8 @@ ShadowLookup projectToShadowMap(const LightProjection& projection, uint32_t size
 
 /// Visibility of a world point from a read-back shadow map (faces * size * size floats, face
 /// major, row 0 at v = 0). Uses the same bias as the GPU shaders (shaders/common/shadow.glsl).
-bool litByShadowMap(const LightProjection& projection, uint32_t size,
-                    std::span<const float> texels, const glm::dvec3& point);
+bool litByShadowMap(const LightProjection& projection, uint32_t size, std::span<const float> texels,
+                    const glm::dvec3& point);
 
 /// Relative and absolute comparison slack, shared with shaders/common/shadow.glsl.
 inline constexpr double kShadowRelativeBias = 2.0e-3;

@@ -4,9 +4,12 @@ namespace vs::scene {
 
 const char* toString(LightType type) {
     switch (type) {
-        case LightType::Point: return "point";
-        case LightType::Spot: return "spot";
-        case LightType::Directional: return "directional";
+        case LightType::Point:
+            return "point";
+        case LightType::Spot:
+            return "spot";
+        case LightType::Directional:
+            return "directional";
     }
     return "unknown";
 }

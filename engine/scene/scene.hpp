@@ -28,15 +28,15 @@ const char* toString(LightType type);
 
 struct Light {
     LightType type = LightType::Point;
-    glm::dvec3 position{0.0};             ///< point and spot
+    glm::dvec3 position{0.0};              ///< point and spot
     glm::dvec3 direction{0.0, 0.0, -1.0};  ///< unit; the direction light travels (node -Z)
     glm::dvec3 up{0.0, 1.0, 0.0};          ///< unit, node +Y: orients a projector texture
     /// Point/spot: radiant intensity I0 = intensity * color (no photometric conversion).
     /// Directional: irradiance E, unattenuated by the medium (extinction acts on camera rays).
     glm::dvec3 intensity{1.0};
-    double innerConeAngle = 0.0;              ///< spot only, radians
+    double innerConeAngle = 0.0;                 ///< spot only, radians
     double outerConeAngle = 0.7853981633974483;  ///< spot only, radians, <= pi/2
-    std::optional<uint32_t> texture;          ///< index into Scene::textures (projector, spot)
+    std::optional<uint32_t> texture;             ///< index into Scene::textures (projector, spot)
 };
 
 /// Homogeneous participating medium, per scene unit. g is Henyey-Greenstein (> 0: forward).

@@ -90,7 +90,9 @@ Context::Context(const ContextOptions& options) {
     }
 }
 
-Context::~Context() { release(); }
+Context::~Context() {
+    release();
+}
 
 void Context::release() {
     if (device_ != VK_NULL_HANDLE) {
@@ -139,9 +141,10 @@ void Context::createInstance() {
     info.pApplicationInfo = &app;
     if (validate_) {
         if (!layerAvailable(kValidationLayer)) {
-            fail("validation was requested but {} is not installed (Debian package "
-                 "vulkan-validationlayers; run tools/setup.sh)",
-                 kValidationLayer);
+            fail(
+                "validation was requested but {} is not installed (Debian package "
+                "vulkan-validationlayers; run tools/setup.sh)",
+                kValidationLayer);
         }
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);

@@ -16,7 +16,9 @@ GpuTimer::GpuTimer(Context& context, uint32_t maxPasses)
     VK_CHECK(vkCreateQueryPool(device_, &info, nullptr, &pool_));
 }
 
-GpuTimer::~GpuTimer() { vkDestroyQueryPool(device_, pool_, nullptr); }
+GpuTimer::~GpuTimer() {
+    vkDestroyQueryPool(device_, pool_, nullptr);
+}
 
 void GpuTimer::reset(VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, pool_, 0, 2 * capacity_);
@@ -53,8 +55,7 @@ std::vector<PassTime> GpuTimer::results() const {
     }
     std::vector<uint64_t> ticks(2 * names_.size());
     VK_CHECK(vkGetQueryPoolResults(device_, pool_, 0, static_cast<uint32_t>(ticks.size()),
-                                   ticks.size() * sizeof(uint64_t), ticks.data(),
-                                   sizeof(uint64_t),
+                                   ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     for (size_t i = 0; i < names_.size(); ++i) {
         const double ns = static_cast<double>(ticks[2 * i + 1] - ticks[2 * i]) * periodNs_;

@@ -37,8 +37,8 @@ void GraphBackend::barriers(std::span<const fg::ImageBarrier> barriers,
         barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         barrier.image = images[i]->image;
-        barrier.subresourceRange = {aspectOf(images[i]->desc.format), 0, VK_REMAINING_MIP_LEVELS,
-                                    0, VK_REMAINING_ARRAY_LAYERS};
+        barrier.subresourceRange = {aspectOf(images[i]->desc.format), 0, VK_REMAINING_MIP_LEVELS, 0,
+                                    VK_REMAINING_ARRAY_LAYERS};
         list.push_back(barrier);
     }
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
@@ -91,14 +91,17 @@ void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
     rendering.pDepthAttachment = hasDepth ? &depth : nullptr;
     vkCmdBeginRendering(cmd_, &rendering);
 
-    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width),
-                              static_cast<float>(extent.height), 0.0f, 1.0f};
+    const VkViewport viewport{
+        0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
+        0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd_, 0, 1, &viewport);
     vkCmdSetScissor(cmd_, 0, 1, &scissor);
 }
 
-void GraphBackend::endRendering() { vkCmdEndRendering(cmd_); }
+void GraphBackend::endRendering() {
+    vkCmdEndRendering(cmd_);
+}
 
 void GraphBackend::endPass(const std::string& /*name*/) {
     if (timer_ != nullptr) {

@@ -69,7 +69,7 @@ Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usag
             context.memoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
         VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
-        const VkImageViewType type = desc.cube       ? VK_IMAGE_VIEW_TYPE_CUBE
+        const VkImageViewType type = desc.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
                                      : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
                                                        : VK_IMAGE_VIEW_TYPE_2D;
         view_ = makeView(type, 0, desc.mipLevels, 0, desc.layers);
@@ -102,8 +102,8 @@ Image::~Image() {
     vkFreeMemory(device_, memory_, nullptr);
 }
 
-VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t levels,
-                            uint32_t layer, uint32_t layers) {
+VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t levels, uint32_t layer,
+                            uint32_t layers) {
     VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     info.image = image_;
     info.viewType = type;
@@ -116,16 +116,16 @@ VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t level
 
 VkImageView Image::levelView(uint32_t level, uint32_t layer) const {
     if (level >= desc_.mipLevels || layer >= desc_.layers) {
-        fail("Image::levelView: level {} layer {} outside a {}-level {}-layer image", level,
-             layer, desc_.mipLevels, desc_.layers);
+        fail("Image::levelView: level {} layer {} outside a {}-level {}-layer image", level, layer,
+             desc_.mipLevels, desc_.layers);
     }
-    return levelViews_.empty() ? view_ : levelViews_[static_cast<size_t>(level) * desc_.layers + layer];
+    return levelViews_.empty() ? view_
+                               : levelViews_[static_cast<size_t>(level) * desc_.layers + layer];
 }
 
 namespace {
 
-VkImageMemoryBarrier2 barrierFor(const Image& image, const fg::Access& src,
-                                 const fg::Access& dst) {
+VkImageMemoryBarrier2 barrierFor(const Image& image, const fg::Access& src, const fg::Access& dst) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = src.stage;
     barrier.srcAccessMask = src.access;

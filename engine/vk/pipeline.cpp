@@ -143,7 +143,8 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
     VkPipelineRasterizationStateCreateInfo raster{
@@ -192,8 +193,8 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
     info.layout = layout_;
-    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr,
-                                       &pipeline_));
+    VK_CHECK(
+        vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
 }
 
 Pipeline::Pipeline(Context& context, const ComputePipelineDesc& desc)
@@ -203,8 +204,8 @@ Pipeline::Pipeline(Context& context, const ComputePipelineDesc& desc)
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module.handle());
     info.layout = layout_;
-    VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr,
-                                      &pipeline_));
+    VK_CHECK(
+        vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
 }
 
 Pipeline::~Pipeline() {
@@ -213,7 +214,9 @@ Pipeline::~Pipeline() {
     vkDestroyDescriptorSetLayout(context_.device(), setLayout_, nullptr);
 }
 
-void Pipeline::bind(VkCommandBuffer cmd) const { vkCmdBindPipeline(cmd, bindPoint_, pipeline_); }
+void Pipeline::bind(VkCommandBuffer cmd) const {
+    vkCmdBindPipeline(cmd, bindPoint_, pipeline_);
+}
 
 void Pipeline::push(VkCommandBuffer cmd, DescriptorWrites& writes) const {
     const std::vector<VkWriteDescriptorSet>& list = writes.writes();
@@ -237,6 +240,8 @@ Sampler::Sampler(Context& context, bool linear) : device_(context.device()) {
     VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_));
 }
 
-Sampler::~Sampler() { vkDestroySampler(device_, sampler_, nullptr); }
+Sampler::~Sampler() {
+    vkDestroySampler(device_, sampler_, nullptr);
+}
 
 }  // namespace vs::vk

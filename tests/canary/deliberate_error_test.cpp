@@ -10,7 +10,9 @@ namespace {
 
 class DeliberateError : public GpuTest {};
 
-TEST_F(DeliberateError, SyncHazardFailsTheTest) { provokeSyncHazard(context()); }
+TEST_F(DeliberateError, SyncHazardFailsTheTest) {
+    provokeSyncHazard(context());
+}
 
 }  // namespace
 }  // namespace vs::test

@@ -33,8 +33,8 @@ protected:
 };
 
 TEST_P(Accuracy, ShadowMapMethodsAgreeWithExactGeometry) {
-    const scene::Scene scene =
-        scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" / GetParam());
+    const scene::Scene scene = scene::loadScene(
+        std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" / GetParam());
     render::Renderer renderer(context(), scene);
     const FloatImage exact = render(renderer, render::Method::Reference, true);
     const FloatImage reference = render(renderer, render::Method::Reference, false);

@@ -22,8 +22,8 @@ std::vector<float> renderDemo(vk::Context& context, passes::DemoPasses& demo, fg
                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     fg::FrameGraph graph;
-    const fg::ImageHandle target = graph.importImage("output", output.physical(),
-                                                     fg::access::kNone, fg::access::kTransferSrc);
+    const fg::ImageHandle target =
+        graph.importImage("output", output.physical(), fg::access::kNone, fg::access::kTransferSrc);
     const fg::ImageHandle pattern = demo.addPattern(graph, kWidth, kHeight, form);
     const fg::ImageHandle blurredX =
         demo.addBlur(graph, pattern, kWidth, kHeight, passes::BlurAxis::X, form);
@@ -49,10 +49,14 @@ std::vector<float> cpuDemo() {
         const double v = (y + 0.5) / kHeight;
         const double frequency = 40.0;
         switch (c) {
-            case 0: return 0.5 + 0.5 * std::cos(frequency * std::hypot(u - 0.5, v - 0.5));
-            case 1: return (u * frequency * 0.25 - std::floor(u * frequency * 0.25)) >= 0.5 ? 1.0 : 0.0;
-            case 2: return v;
-            default: return 1.0;
+            case 0:
+                return 0.5 + 0.5 * std::cos(frequency * std::hypot(u - 0.5, v - 0.5));
+            case 1:
+                return (u * frequency * 0.25 - std::floor(u * frequency * 0.25)) >= 0.5 ? 1.0 : 0.0;
+            case 2:
+                return v;
+            default:
+                return 1.0;
         }
     };
     std::vector<double> weights;
@@ -94,7 +98,8 @@ class DemoGraph : public GpuTest {};
 TEST_F(DemoGraph, FragmentAndComputeFormsGiveTheSamePixels) {
     passes::DemoPasses demo(context());
     std::string fragmentDump;
-    const std::vector<float> fragment = renderDemo(context(), demo, fg::PassForm::Fragment, &fragmentDump);
+    const std::vector<float> fragment =
+        renderDemo(context(), demo, fg::PassForm::Fragment, &fragmentDump);
     const std::vector<float> compute = renderDemo(context(), demo, fg::PassForm::Compute);
     ASSERT_EQ(fragment.size(), compute.size());
     ASSERT_EQ(fragment.size(), size_t(kWidth) * kHeight * 4);

@@ -10,7 +10,6 @@ namespace vs::test {
 namespace {
 std::unique_ptr<vk::Context> gContext;
 
-
 }  // namespace
 
 vk::Context& gpuContext() {

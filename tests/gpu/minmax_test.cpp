@@ -17,7 +17,8 @@ namespace vs::test {
 namespace {
 
 scene::Scene shipped(const std::string& name) {
-    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" / name);
+    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
+                            name);
 }
 
 render::RenderSettings scatterSettings(render::Method method, uint32_t w = 128, uint32_t h = 96) {
@@ -57,14 +58,17 @@ TEST_P(MinmaxScenes, WithinTwoPercentOfTheReference) {
 INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxScenes,
                          ::testing::Values("colonnade.gltf", "window_room.gltf", "projector.gltf",
                                            "canopy.gltf", "unshadowed.gltf"),
-                         [](const auto& p) { return std::filesystem::path(p.param).stem().string(); });
+                         [](const auto& p) {
+                             return std::filesystem::path(p.param).stem().string();
+                         });
 
 class Minmax : public GpuTest {};
 
 TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
     const scene::Scene scene = shipped("colonnade.gltf");
     render::Renderer renderer(context(), scene);
-    const FloatImage reference = renderer.render(scatterSettings(render::Method::Reference, 96, 72)).image;
+    const FloatImage reference =
+        renderer.render(scatterSettings(render::Method::Reference, 96, 72)).image;
     auto error = [&](uint32_t terms, uint32_t slices, uint32_t columns) {
         render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
         s.minmax.terms = terms;
@@ -109,7 +113,8 @@ TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
     render::RenderSettings s = scatterSettings(render::Method::Minmax, 128, 96);
     s.minmax.epipoleAngle = 0.08;  // a disc wide enough to have a ring around it
     const render::FrameResult minmax = renderer.render(s);
-    const FloatImage reference = renderer.render(scatterSettings(render::Method::Reference, 128, 96)).image;
+    const FloatImage reference =
+        renderer.render(scatterSettings(render::Method::Reference, 128, 96)).image;
     ASSERT_TRUE(minmax.minmax);
     const std::vector<uint8_t>& status = minmax.minmax->status;
     ASSERT_GT(minmax.minmax->marchedPixels, 20u);
@@ -136,8 +141,8 @@ TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
     const double ringError = compareImages(minmax.image, reference, ring).relativeL1;
     const double restError = compareImages(minmax.image, reference, rest).relativeL1;
     const double discError = compareImages(minmax.image, reference, marched).relativeL1;
-    std::cout << "epipole switch: marched disc " << discError << ", ring " << ringError
-              << ", rest " << restError << "\n";
+    std::cout << "epipole switch: marched disc " << discError << ", ring " << ringError << ", rest "
+              << restError << "\n";
     EXPECT_LT(discError, 0.02) << "the march near the light";
     EXPECT_LT(ringError, 0.02) << "the min-max pixels next to the switch";
     EXPECT_LT(std::abs(ringError - discError), 0.02) << "a step in error across the switch";

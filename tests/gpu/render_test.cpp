@@ -38,7 +38,8 @@ TEST_F(Render, FragmentAndComputeRayMarchAgree) {
          {scene::LightType::Point, scene::LightType::Spot, scene::LightType::Directional}) {
         const scene::Scene s = occluderScene(type);
         render::Renderer renderer(context(), s);
-        render::RenderSettings settings = smallSettings(render::Method::Raymarch, render::Aov::Scatter, 128);
+        render::RenderSettings settings =
+            smallSettings(render::Method::Raymarch, render::Aov::Scatter, 128);
         const FloatImage fragment = renderer.render(settings).image;
         settings.path = fg::PassForm::Compute;
         const FloatImage compute = renderer.render(settings).image;
@@ -57,7 +58,8 @@ void expectConvergence(const scene::Scene& s, double minRatio, double maxRatio) 
     std::vector<double> errors;
     for (uint32_t steps : {32u, 64u, 128u, 256u}) {
         errors.push_back(relativeL1(
-            renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, steps)).image,
+            renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, steps))
+                .image,
             reference));
     }
     for (size_t i = 0; i + 1 < errors.size(); ++i) {
@@ -96,7 +98,8 @@ TEST_F(Render, FinalIsSurfaceTimesTransmittancePlusScatter) {
     const FloatImage scatter =
         renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, 64)).image;
     const FloatImage transmittance =
-        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Transmittance, 64)).image;
+        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Transmittance, 64))
+            .image;
     ASSERT_EQ(countNonFinite(finalImage), 0u);
     size_t surfacePixels = 0;
     for (size_t i = 0; i < finalImage.data.size(); ++i) {
@@ -111,7 +114,8 @@ TEST_F(Render, FinalIsSurfaceTimesTransmittancePlusScatter) {
 TEST_F(Render, GpuToneMapGivesTheCpuCodes) {
     const scene::Scene s = occluderScene(scene::LightType::Spot);
     render::Renderer renderer(context(), s);
-    render::RenderSettings settings = smallSettings(render::Method::Raymarch, render::Aov::Final, 32);
+    render::RenderSettings settings =
+        smallSettings(render::Method::Raymarch, render::Aov::Final, 32);
     settings.display = true;
     settings.exposure = 4.0f;
     const render::FrameResult frame = renderer.render(settings);
@@ -154,7 +158,8 @@ TEST_F(Render, ReferenceMatchesClosedFormWithoutOccluders) {
     scene::Scene s = emptyScene();
     s.medium = scene::Medium{{1e-9, 1e-9, 1e-9}, {0, 0, 0}, 0.0};
     render::Renderer renderer(context(), s);
-    render::RenderSettings settings = smallSettings(render::Method::Reference, render::Aov::Scatter, 1);
+    render::RenderSettings settings =
+        smallSettings(render::Method::Reference, render::Aov::Scatter, 1);
     settings.referenceTolerance = 1e-8;
     const FloatImage image = renderer.render(settings).image;
     const glm::dvec3 toLight = s.light.position - s.camera.position;

@@ -25,8 +25,8 @@ std::vector<float> renderShadowMap(vk::Context& context, const scene::Scene& s,
     vk::Sampler nearest(context, false);
     vk::Sampler linear(context, true);
     vk::Buffer unused(context, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    const passes::PassResources resources{pipelines, nearest.handle(), linear.handle(),
-                                          unused.handle(), 256, gpu};
+    const passes::PassResources resources{
+        pipelines, nearest.handle(), linear.handle(), unused.handle(), 256, gpu};
     vk::Image map(context, passes::shadowMapDesc(projection, size),
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -73,8 +73,8 @@ TEST_P(ShadowMap, CpuLookupAgreesWithTheRenderedMap) {
     // The texel under the light's axis stores the distance to the square's centre.
     const scene::ShadowLookup centre = projectToShadowMap(projection, kSize, {0.0, 0.0, 0.0});
     ASSERT_TRUE(centre.valid);
-    const size_t index = (size_t(centre.face) * kSize + size_t(centre.texel.y)) * kSize +
-                         size_t(centre.texel.x);
+    const size_t index =
+        (size_t(centre.face) * kSize + size_t(centre.texel.y)) * kSize + size_t(centre.texel.x);
     EXPECT_NEAR(texels[index], centre.distance, 1e-3 * projection.depthRange);
 }
 

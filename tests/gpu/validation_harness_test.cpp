@@ -37,6 +37,5 @@ TEST_F(ValidationHarness, CoreErrorIsCounted) {
     context().validationLog().clear();
 }
 
-
 }  // namespace
 }  // namespace vs::test

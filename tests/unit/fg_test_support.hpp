@@ -59,7 +59,7 @@ inline std::vector<std::string> barrierStrings(const FrameGraph& graph,
 
 /// Records every call as one string; transient slot s gets image 0x100+s, view 0x200+s.
 class RecordingBackend final : public Backend {
-  public:
+public:
     explicit RecordingBackend(const FrameGraph& graph) : graph_(graph) {}
 
     std::vector<std::string> calls;
@@ -104,7 +104,7 @@ class RecordingBackend final : public Backend {
         calls.push_back(fmt::format("end \"{}\"", name));
     }
 
-  private:
+private:
     const FrameGraph& graph_;
 };
 

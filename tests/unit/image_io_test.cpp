@@ -29,7 +29,7 @@ namespace {
 
 /// A fresh, empty folder per test, removed afterwards.
 class ImageFileTest : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         static std::atomic<int> counter{0};
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

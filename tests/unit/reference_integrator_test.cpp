@@ -235,7 +235,7 @@ TEST(ReferenceIntegrator, MatchesLongDoubleSimpson) {
 // Lit exactly on given intervals of one ray, answering point queries only (the integrator
 // must sample and bisect) or also listing them (the integrator uses them as they are).
 class IntervalVisibility final : public vs::reference::Visibility {
-  public:
+public:
     IntervalVisibility(glm::dvec3 origin, glm::dvec3 dir, std::vector<vs::reference::Interval> lit,
                        bool exact)
         : origin_(origin), dir_(dir), lit_(std::move(lit)), exact_(exact) {}
@@ -257,7 +257,7 @@ class IntervalVisibility final : public vs::reference::Visibility {
         return lit_;
     }
 
-  private:
+private:
     glm::dvec3 origin_, dir_;
     std::vector<vs::reference::Interval> lit_;
     bool exact_;

@@ -43,7 +43,7 @@ inline std::string readBytes(const std::filesystem::path& path) {
 
 /// A fresh folder under the system temp directory, removed with everything in it.
 class TempDir {
-  public:
+public:
     TempDir() {
         static std::atomic<int> counter{0};
         path_ = std::filesystem::temp_directory_path() /
@@ -71,7 +71,7 @@ class TempDir {
         return file;
     }
 
-  private:
+private:
     std::filesystem::path path_;
 };
 

@@ -57,7 +57,11 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     SceneResult result;
     result.name = file.stem().string();
     result.light = scene::toString(scene.light.type);
-    render::Renderer renderer(context, scene);
+    // Two renderers: a Renderer keeps the min-max frame state of its last min-max frame and
+    // builds min-max passes again for a later --method raymarch frame (renderer.cpp), so the
+    // ray march gets one that never renders min-max.
+    render::Renderer marcher(context, scene);
+    render::Renderer minmaxRenderer(context, scene);
 
     render::RenderSettings errorSettings;
     errorSettings.width = config.errorSize.width;
@@ -68,13 +72,15 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     Clock::time_point start = Clock::now();
     render::RenderSettings s = errorSettings;
     s.method = render::Method::Reference;
-    const FloatImage reference = renderer.render(s).image;
+    const FloatImage reference = marcher.render(s).image;
     result.referenceSeconds = secondsSince(start);
     log(fmt::format("{}: reference {}x{} in {:.1f} s", result.name, s.width, s.height,
                     result.referenceSeconds));
 
     s.method = render::Method::Minmax;
-    result.minmaxError = relativeError(renderer.render(s).image, reference);
+    const render::FrameResult minmaxFrame = minmaxRenderer.render(s);
+    result.minmaxError = relativeError(minmaxFrame.image, reference);
+    result.minmaxAtErrorSize = minmaxFrame.minmax.value_or(render::MinmaxReport{});
     log(fmt::format("{}: minmax error {:.4g}", result.name, result.minmaxError));
     if (!std::isfinite(result.minmaxError)) {
         fail("{}: the min-max image has NaN or infinite samples (or the reference is black)",
@@ -91,7 +97,7 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
         march.method = render::Method::Raymarch;
         march.steps = steps;
         const Clock::time_point trialStart = Clock::now();
-        const double error = relativeError(renderer.render(march).image, reference);
+        const double error = relativeError(marcher.render(march).image, reference);
         errors.emplace(steps, error);
         result.trials.push_back({steps, error});
         log(fmt::format("{}: raymarch {:>5} steps: error {:.4g} ({:.1f} s)", result.name, steps,
@@ -133,15 +139,17 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.shadowSize = config.shadowSize;
     timed.aov = render::Aov::Final;
     timed.method = render::Method::Minmax;
-    result.minmax = summarise(renderer.render(timed, config.frames).passes);
+    const render::FrameResult minmaxTimed = minmaxRenderer.render(timed, config.frames);
+    result.minmax = summarise(minmaxTimed.passes);
+    result.minmaxAtTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
     log(fmt::format("{}: minmax {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
                     timed.width, timed.height, result.minmax.scatterMs, result.minmax.frameMs));
     timed.method = render::Method::Raymarch;
     timed.steps = result.raymarchSteps;
-    result.raymarch = summarise(renderer.render(timed, config.frames).passes);
-    log(fmt::format("{}: raymarch {} steps {}x{}: scatter {:.1f} ms, frame {:.1f} ms",
-                    result.name, timed.steps, timed.width, timed.height,
-                    result.raymarch.scatterMs, result.raymarch.frameMs));
+    result.raymarch = summarise(marcher.render(timed, config.frames).passes);
+    log(fmt::format("{}: raymarch {} steps {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
+                    timed.steps, timed.width, timed.height, result.raymarch.scatterMs,
+                    result.raymarch.frameMs));
     return result;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/renderer.hpp"
 #include "vk/gpu_timer.hpp"
 
 namespace vs::vk {
@@ -53,12 +54,15 @@ struct SceneResult {
     double minmaxError = 0.0;
     /// Fewest steps whose error is <= minmaxError; maxSteps when `reached` is false.
     uint32_t raymarchSteps = 0;
-    bool reached = false;   ///< some step count up to maxSteps reached minmax's error
-    bool atFloor = false;   ///< minSteps already did: fewer steps were not tried
+    bool reached = false;  ///< some step count up to maxSteps reached minmax's error
+    bool atFloor = false;  ///< minSteps already did: fewer steps were not tried
     double raymarchError = 0.0;
     std::vector<StepsTrial> trials;  ///< in the order they ran
     MethodTiming minmax;
     MethodTiming raymarch;
+    /// What min-max did (terms, bound hits, marched pixels) in the error and the timed frames.
+    render::MinmaxReport minmaxAtErrorSize;
+    render::MinmaxReport minmaxAtTimingSize;
     double referenceSeconds = 0.0;  ///< wall time of the CPU reference, for planning runs
     double searchSeconds = 0.0;     ///< wall time of the step search
 };

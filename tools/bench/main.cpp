@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "bench.hpp"
 #include "core/atomic_write.hpp"
@@ -72,11 +72,11 @@ std::vector<std::string> selectScenes(const std::vector<std::string>& only) {
         if (name.ends_with(".gltf")) {
             name.resize(name.size() - 5);
         }
-        if (std::find(kShippedScenes.begin(), kShippedScenes.end(), name) ==
-            kShippedScenes.end()) {
-            vs::fail("--only {}: not a shipped scene (colonnade, window_room, projector, canopy, "
-                     "unshadowed)",
-                     name);
+        if (std::find(kShippedScenes.begin(), kShippedScenes.end(), name) == kShippedScenes.end()) {
+            vs::fail(
+                "--only {}: not a shipped scene (colonnade, window_room, projector, canopy, "
+                "unshadowed)",
+                name);
         }
         wanted.push_back(name);
     }
@@ -114,8 +114,9 @@ int run(const Options& o, const std::string& command) {
     // No validation: the layer's checks run inside every command and perturb the timings.
     vs::vk::Context context(vs::vk::ContextOptions{.validate = false, .device = o.device});
     if (context.validationEnabled()) {
-        fmt::print(stderr, "volshadow-bench: warning: validation is on (VOLSHADOW_VALIDATE): "
-                           "the timings include its overhead\n");
+        fmt::print(stderr,
+                   "volshadow-bench: warning: validation is on (VOLSHADOW_VALIDATE): "
+                   "the timings include its overhead\n");
     }
     info.device = context.properties().deviceName;
     fmt::print(stderr, "volshadow-bench: device {}\n", info.device);
@@ -154,8 +155,9 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.frames, "timed frames after the warm-up; the median is reported")
         ->capture_default_str();
     app.add_option("--only", o.only, "run only this scene (repeatable), e.g. --only colonnade");
-    app.add_option("--json", o.json, "also write the results, every step-search trial included, "
-                                     "to this .json file");
+    app.add_option("--json", o.json,
+                   "also write the results, every step-search trial included, "
+                   "to this .json file");
     app.add_option("--device", o.device,
                    "Vulkan device by index or name substring (default lavapipe; also "
                    "VOLSHADOW_DEVICE)");

@@ -10,7 +10,14 @@ namespace vs::bench {
 
 namespace {
 
-std::string percent(double relative) { return fmt::format("{:.3g}%", relative * 100.0); }
+std::string percent(double relative) {
+    return fmt::format("{:.3g}%", relative * 100.0);
+}
+
+std::string share(size_t count, size_t total) {
+    return total == 0 ? std::string("-")
+                      : fmt::format("{} ({:.2g}%)", count, 100.0 * double(count) / double(total));
+}
 
 std::string stepsCell(const SceneResult& r) {
     if (!r.reached) {
@@ -50,10 +57,19 @@ std::vector<std::string> passRows(const std::vector<SceneResult>& results) {
     return rows;
 }
 
+nlohmann::json minmaxReportJson(const render::MinmaxReport& report) {
+    return {{"terms", report.terms},
+            {"residual", report.residual},
+            {"pixels", report.pixels},
+            {"bound_hits", report.boundHits},
+            {"marched_pixels", report.marchedPixels}};
+}
+
 nlohmann::json timingJson(const MethodTiming& timing) {
     nlohmann::json passes = nlohmann::json::array();
     for (const vk::PassTime& pass : timing.passes) {
-        passes.push_back({{"name", pass.name}, {"ms", pass.ms}, {"scatter", isScatterPass(pass.name)}});
+        passes.push_back(
+            {{"name", pass.name}, {"ms", pass.ms}, {"scatter", isScatterPass(pass.name)}});
     }
     return {{"passes", passes}, {"scatter_ms", timing.scatterMs}, {"frame_ms", timing.frameMs}};
 }
@@ -70,16 +86,17 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
         "warm-up frame.\n\n",
         c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
         c.timingSize.height, c.shadowSize, c.frames);
-    out += "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
-           "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame |\n";
+    out +=
+        "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
+        "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame |\n";
     out += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const SceneResult& r : results) {
-        out += fmt::format("| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} |\n",
-                           r.name, r.light, percent(r.minmaxError), stepsCell(r),
-                           percent(r.raymarchError), r.minmax.scatterMs, r.minmax.frameMs,
-                           r.raymarch.scatterMs, r.raymarch.frameMs,
-                           ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
-                           ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached));
+        out += fmt::format(
+            "| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} |\n", r.name,
+            r.light, percent(r.minmaxError), stepsCell(r), percent(r.raymarchError),
+            r.minmax.scatterMs, r.minmax.frameMs, r.raymarch.scatterMs, r.raymarch.frameMs,
+            ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
+            ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached));
     }
 
     out += fmt::format("\nMin-max GPU ms per pass at {}x{} (* = scattering part):\n\n",
@@ -107,6 +124,21 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     for (const SceneResult& r : results) {
         out += fmt::format(" {:.2f} |", r.minmax.frameMs);
     }
+    // What the frame did besides traversing: marched pixels and bound hits cost a ray march.
+    out += "\n| SVD terms |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |", r.minmaxAtTimingSize.terms);
+    }
+    out += "\n| pixels marched near the epipole |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |",
+                           share(r.minmaxAtTimingSize.marchedPixels, r.minmaxAtTimingSize.pixels));
+    }
+    out += "\n| traversals at the iteration bound |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |",
+                           share(r.minmaxAtTimingSize.boundHits, r.minmaxAtTimingSize.pixels));
+    }
     out += "\n";
     return out;
 }
@@ -128,6 +160,8 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
                           {"raymarch_error", r.raymarchError},
                           {"step_search", trials},
                           {"minmax", timingJson(r.minmax)},
+                          {"minmax_at_error_size", minmaxReportJson(r.minmaxAtErrorSize)},
+                          {"minmax_at_timing_size", minmaxReportJson(r.minmaxAtTimingSize)},
                           {"raymarch", timingJson(r.raymarch)},
                           {"ratio_scatter", r.raymarch.scatterMs / r.minmax.scatterMs},
                           {"ratio_frame", r.raymarch.frameMs / r.minmax.frameMs},

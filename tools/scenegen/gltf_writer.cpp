@@ -59,7 +59,7 @@ tinygltf::Value numberArray(const glm::dvec3& v) {
 
 /// Packs every accessor's data into the model's single buffer.
 class BufferPacker {
-  public:
+public:
     explicit BufferPacker(tinygltf::Model& model) : model_(model) {}
 
     int addView(const void* data, size_t bytes, int target) {
@@ -128,7 +128,7 @@ class BufferPacker {
         model_.buffers.push_back(buffer);
     }
 
-  private:
+private:
     tinygltf::Model& model_;
     std::vector<uint8_t> bytes_;
 };

@@ -13,7 +13,7 @@ namespace vs::scenegen {
 enum class Facing { Outward, Inward };
 
 class MeshBuilder {
-  public:
+public:
     /// Quad with corners origin, origin+u, origin+u+v, origin+v, facing cross(u, v).
     /// uv runs from (0,0) at origin to uvScale at the opposite corner.
     void addQuad(const glm::dvec3& origin, const glm::dvec3& u, const glm::dvec3& v,
@@ -39,7 +39,7 @@ class MeshBuilder {
     const std::vector<glm::vec2>& uvs() const { return uvs_; }
     const std::vector<uint32_t>& indices() const { return indices_; }
 
-  private:
+private:
     uint32_t addVertex(const glm::dvec3& p, const glm::dvec3& n, glm::dvec2 uv);
     /// Six faces of the parallelepiped lo + [0,1]^3 (x, y, z); x, y, z right-handed.
     void addBoxFaces(const glm::dvec3& lo, const glm::dvec3& x, const glm::dvec3& y,

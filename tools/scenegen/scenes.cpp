@@ -17,7 +17,7 @@ constexpr int kTrunkSides = 12;
 /// Deterministic generator (splitmix64): the std distributions are not specified
 /// bit-exactly, and the scenes must come out the same on every standard library.
 class Random {
-  public:
+public:
     explicit Random(uint64_t seed) : state_(seed) {}
     double uniform(double lo, double hi) {
         state_ += 0x9e3779b97f4a7c15ULL;
@@ -28,7 +28,7 @@ class Random {
         return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
     }
 
-  private:
+private:
     uint64_t state_;
 };
 

@@ -21,8 +21,9 @@ struct CompareOptions {
 RunFn addCompareCommand(CLI::App& app) {
     auto o = std::make_shared<CompareOptions>();
     CLI::App* command = app.add_subcommand(
-        "compare", "compare an image with a reference: relative L1 = sum|a-r| / sum|r|, max "
-                   "|a-r|, RMSE, NaN/Inf counts");
+        "compare",
+        "compare an image with a reference: relative L1 = sum|a-r| / sum|r|, max "
+        "|a-r|, RMSE, NaN/Inf counts");
     command->add_option("image", o->image, "image to check (.exr)")->required();
     command->add_option("reference", o->reference, "reference image (.exr)")->required();
     command->add_option("--diff", o->diff, "write |a - r| to this image");

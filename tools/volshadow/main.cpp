@@ -11,8 +11,9 @@ int main(int argc, char** argv) {
         "Exit codes: 0 success; 1 bad input (scene file, value, output path) or a rendering "
         "failure; 2 malformed command line."};
     app.require_subcommand(1);
-    app.footer("Exit codes: 0 success; 1 bad input or rendering failure (no output file is "
-               "left behind); 2 malformed command line.");
+    app.footer(
+        "Exit codes: 0 success; 1 bad input or rendering failure (no output file is "
+        "left behind); 2 malformed command line.");
     const vs::cli::RunFn render = vs::cli::addRenderCommand(app);
     const vs::cli::RunFn graph = vs::cli::addGraphCommand(app);
     const vs::cli::RunFn shaders = vs::cli::addShadersCommand(app);

@@ -42,54 +42,75 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->capture_default_str();
     command.add_option("--steps", o.settings.steps, "ray-march steps per camera ray")
         ->capture_default_str();
-    command.add_option("--shadow-size", o.settings.shadowSize,
-                       "shadow map side in texels (each cube face for a point light)")
+    command
+        .add_option("--shadow-size", o.settings.shadowSize,
+                    "shadow map side in texels (each cube face for a point light)")
         ->capture_default_str();
     command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
         ->check(CLI::IsMember({"fragment", "compute"}))
         ->capture_default_str();
-    command.add_option("--aov", o.aov,
-                       "what to write: final (surface * transmittance + scattering), scatter "
-                       "(in-scattered radiance alone) or transmittance (exp(-sigma_t d))")
+    command
+        .add_option("--aov", o.aov,
+                    "what to write: final (surface * transmittance + scattering), scatter "
+                    "(in-scattered radiance alone) or transmittance (exp(-sigma_t d))")
         ->check(CLI::IsMember({"final", "scatter", "transmittance"}))
         ->capture_default_str();
-    command.add_option("--tolerance", o.settings.referenceTolerance,
-                       "relative tolerance per ray of --method reference")
+    command
+        .add_option("--tolerance", o.settings.referenceTolerance,
+                    "relative tolerance per ray of --method reference")
         ->capture_default_str();
-    command.add_option("--reference-visibility", o.referenceVisibility,
-                       "what --method reference tests visibility and ray ends against: "
-                       "shadow-map (the GPU's shadow map and camera distances, isolating the "
-                       "integration error) or exact (ray-triangle geometry, independent of "
-                       "every GPU pass)")
+    command
+        .add_option("--reference-visibility", o.referenceVisibility,
+                    "what --method reference tests visibility and ray ends against: "
+                    "shadow-map (the GPU's shadow map and camera distances, isolating the "
+                    "integration error) or exact (ray-triangle geometry, independent of "
+                    "every GPU pass)")
         ->check(CLI::IsMember({"shadow-map", "exact"}))
         ->capture_default_str();
     const std::string mm = "Min-max method (--method minmax)";
     minmax::MinmaxSettings& m = o.settings.minmax;
-    command.add_option("--slices", m.slices, "rows of the rectified shadow map (epipolar slices), <= 4096")
-        ->capture_default_str()->group(mm);
+    command
+        .add_option("--slices", m.slices,
+                    "rows of the rectified shadow map (epipolar slices), <= 4096")
+        ->capture_default_str()
+        ->group(mm);
     command.add_option("--columns", m.columns, "light-angle columns of the rectified map, <= 4095")
-        ->capture_default_str()->group(mm);
-    command.add_option("--terms", m.terms, "SVD terms N of the scattering tables; 0 = choose from --error-target")
-        ->capture_default_str()->group(mm);
-    command.add_option("--error-target", m.errorTarget,
-                       "with --terms 0: the smallest N whose relative SVD residual is below this")
-        ->capture_default_str()->group(mm);
-    command.add_option("--svd-grid", m.gridBeta,
-                       "SVD sampling grid side (beta x gamma); 0 = from |g|: 64 up to 0.5, 128 up "
-                       "to 0.8, 256 above")
-        ->capture_default_str()->group(mm)
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option("--terms", m.terms,
+                    "SVD terms N of the scattering tables; 0 = choose from --error-target")
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option("--error-target", m.errorTarget,
+                    "with --terms 0: the smallest N whose relative SVD residual is below this")
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option("--svd-grid", m.gridBeta,
+                    "SVD sampling grid side (beta x gamma); 0 = from |g|: 64 up to 0.5, 128 up "
+                    "to 0.8, 256 above")
+        ->capture_default_str()
+        ->group(mm)
         ->each([&m](const std::string&) { m.gridGamma = m.gridBeta; });
-    command.add_option("--epipole-angle", m.epipoleAngle,
-                       "radians: pixels this close to the epipole or anti-epipole are ray-marched")
-        ->capture_default_str()->group(mm);
-    command.add_option("--min-ray-span", m.minRaySpan,
-                       "pixels whose far-plane end is below this fraction of the column range are "
-                       "ray-marched")
-        ->capture_default_str()->group(mm);
-    command.add_option("--max-iterations", m.maxIterations,
-                       "traversal steps per pixel; a pixel that reaches it is finished by a march "
-                       "and counted")
-        ->capture_default_str()->group(mm);
+    command
+        .add_option("--epipole-angle", m.epipoleAngle,
+                    "radians: pixels this close to the epipole or anti-epipole are ray-marched")
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option("--min-ray-span", m.minRaySpan,
+                    "pixels whose far-plane end is below this fraction of the column range are "
+                    "ray-marched")
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option("--max-iterations", m.maxIterations,
+                    "traversal steps per pixel; a pixel that reaches it is finished by a march "
+                    "and counted")
+        ->capture_default_str()
+        ->group(mm);
     command.add_option("--device", o.context.device,
                        "Vulkan device by index or name substring (default lavapipe; also "
                        "VOLSHADOW_DEVICE)");
@@ -115,7 +136,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     addVector(*overrides, "--camera-target", o.cameraTarget, "point the camera looks at");
     grouped(command.add_option("--yfov", o.yfov, "vertical field of view, radians"));
     grouped(command.add_option("--znear", o.znear, "camera near plane"));
-    grouped(command.add_option("--zfar", o.zfar, "camera far plane (rays without a surface end here)"));
+    grouped(
+        command.add_option("--zfar", o.zfar, "camera far plane (rays without a surface end here)"));
     for (const char* name : {"--sigma-s", "--sigma-a", "--light-position", "--light-direction",
                              "--light-intensity", "--camera-position", "--camera-target"}) {
         command.get_option(name)->group(group);

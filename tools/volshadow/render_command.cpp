@@ -34,12 +34,12 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
         total += pass.ms;
     }
     nlohmann::json json{{"passes", passes},
-                              {"total_ms", total},
-                              {"frames", repeat},
-                              {"statistic", repeat > 1 ? "median" : "single"},
-                              {"method", render::toString(s.method)},
-                              {"width", s.width},
-                              {"height", s.height}};
+                        {"total_ms", total},
+                        {"frames", repeat},
+                        {"statistic", repeat > 1 ? "median" : "single"},
+                        {"method", render::toString(s.method)},
+                        {"width", s.width},
+                        {"height", s.height}};
     if (result.minmax) {
         const render::MinmaxReport& m = *result.minmax;
         json["minmax"] = {{"terms", m.terms},
@@ -78,8 +78,7 @@ int run(RenderOptions& o) {
             }
         };
     }
-    const render::FrameResult result =
-        renderer.render(settings, timed ? o.repeat : 0, progress);
+    const render::FrameResult result = renderer.render(settings, timed ? o.repeat : 0, progress);
     if (result.minmax) {
         const render::MinmaxReport& m = *result.minmax;
         fmt::print(stderr,
@@ -90,8 +89,8 @@ int run(RenderOptions& o) {
     if (!result.display.empty()) {
         // The tone curve maps NaN to black: check the linear image it came from instead.
         if (const size_t bad = countNonFinite(result.image); bad > 0) {
-            fail("{}: {} NaN or infinite samples in the rendered image; nothing written",
-                 o.output, bad);
+            fail("{}: {} NaN or infinite samples in the rendered image; nothing written", o.output,
+                 bad);
         }
         writeSrgb8Png(o.output, settings.width, settings.height, result.display);
     } else {
@@ -113,16 +112,18 @@ RunFn addRenderCommand(CLI::App& app) {
     auto options = std::make_shared<RenderOptions>();
     CLI::App* command = app.add_subcommand("render", "render a scene to an image");
     addCommonOptions(*command, options->common);
-    command->add_option("-o,--output", options->output,
-                        "output image: .exr (linear float32, channels R,G,B) or .png "
-                        "(tone-mapped, sRGB)")
+    command
+        ->add_option("-o,--output", options->output,
+                     "output image: .exr (linear float32, channels R,G,B) or .png "
+                     "(tone-mapped, sRGB)")
         ->required();
     command->add_option("--exposure", options->exposure, "exposure before the PNG tone curve")
         ->capture_default_str();
     command->add_option("--timings", options->timings,
                         "write per-pass GPU times of the frame as JSON (after a warm-up frame)");
-    command->add_option("--repeat", options->repeat,
-                        "with --timings: time this many frames and report the median")
+    command
+        ->add_option("--repeat", options->repeat,
+                     "with --timings: time this many frames and report the median")
         ->capture_default_str();
     return [options] { return run(*options); };
 }

@@ -12,7 +12,7 @@
 namespace vs::fg::detail {
 
 class Problems {
-  public:
+public:
     template <typename... Args>
     void add(fmt::format_string<Args...> format, Args&&... args) {
         list_.push_back(fmt::format(format, std::forward<Args>(args)...));
@@ -21,7 +21,7 @@ class Problems {
     /// Throws vs::Error with all problems, one a line, if there are any.
     void throwIfAny() const;
 
-  private:
+private:
     std::vector<std::string> list_;
 };
 

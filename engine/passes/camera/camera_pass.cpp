@@ -10,29 +10,28 @@ namespace {
 
 vk::GraphicsPipelineDesc pipelineDesc(ShadowVariant variant) {
     const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
-    return {
-        .vertexShader = "camera/surface.vert",
-        .fragmentShader = fmt::format("camera/surface_{}.frag", shaderSuffix(variant)),
-        .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT},
-        .depthFormat = VK_FORMAT_D32_SFLOAT,
-        .vertexInput = {sizeof(scene::Vertex),
-                        {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-                         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                         {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}}},
-        .depthTest = true,
-        .depthWrite = true,
-        .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
-                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
-                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
-                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}},
-        .pushConstantBytes = sizeof(glm::vec4)};
+    return {.vertexShader = "camera/surface.vert",
+            .fragmentShader = fmt::format("camera/surface_{}.frag", shaderSuffix(variant)),
+            .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32_SFLOAT},
+            .depthFormat = VK_FORMAT_D32_SFLOAT,
+            .vertexInput = {sizeof(scene::Vertex),
+                            {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+                             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+                             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}}},
+            .depthTest = true,
+            .depthWrite = true,
+            .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                          VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},
+                         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+                         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+                         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}},
+            .pushConstantBytes = sizeof(glm::vec4)};
 }
 
 }  // namespace
 
-CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resources,
-                            uint32_t width, uint32_t height, fg::ImageHandle shadowMap,
+CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resources, uint32_t width,
+                            uint32_t height, fg::ImageHandle shadowMap,
                             const CameraOutputs& targets) {
     CameraOutputs out;
     graph.addPass("camera", fg::PassForm::Fragment, [&](fg::PassBuilder& builder) -> fg::ExecuteFn {
@@ -43,8 +42,9 @@ CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resource
         const fg::ImageHandle distance =
             targets.surfaceDistance.valid()
                 ? targets.surfaceDistance
-                : builder.create("surface-distance",
-                                 {.width = width, .height = height, .format = VK_FORMAT_R32_SFLOAT});
+                : builder.create(
+                      "surface-distance",
+                      {.width = width, .height = height, .format = VK_FORMAT_R32_SFLOAT});
         const fg::ImageHandle depth = builder.create(
             "camera-depth", {.width = width, .height = height, .format = VK_FORMAT_D32_SFLOAT});
         out.surfaceRadiance = builder.writeColor(radiance, 0, fg::LoadOp::Clear);

@@ -15,8 +15,8 @@ struct CameraOutputs {
 
 /// `shadowMap` may be invalid when the scene has no geometry to cast shadows. Valid
 /// `targets` are written instead of new transient images.
-CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resources,
-                            uint32_t width, uint32_t height, fg::ImageHandle shadowMap,
+CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resources, uint32_t width,
+                            uint32_t height, fg::ImageHandle shadowMap,
                             const CameraOutputs& targets = {});
 
 }  // namespace vs::passes

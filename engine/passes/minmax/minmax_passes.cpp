@@ -19,9 +19,9 @@ constexpr uint32_t kMinmaxBinding = 5;
 
 std::unique_ptr<vk::Image> uploadTable(vk::Context& context, uint32_t width, uint32_t height,
                                        const std::vector<float>& rgba) {
-    auto image = std::make_unique<vk::Image>(
-        context, fg::ImageDesc{.width = width, .height = height},
-        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    auto image =
+        std::make_unique<vk::Image>(context, fg::ImageDesc{.width = width, .height = height},
+                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
     vk::uploadImage(context, *image, std::as_bytes(std::span<const float>(rgba)),
                     fg::access::kSampledFragment);
     return image;
@@ -45,8 +45,8 @@ bool anyPixelMarched(const scene::Scene& scene, const minmax::EpipolarSetup& set
         for (uint32_t x = 0; x < width; ++x) {
             const double nx = (x + 0.5) / width * 2.0 - 1.0;
             const double ny = 1.0 - (y + 0.5) / height * 2.0;
-            const glm::dvec3 v = glm::normalize(forward + nx * tanHalf * aspect * right +
-                                                ny * tanHalf * up);
+            const glm::dvec3 v =
+                glm::normalize(forward + nx * tanHalf * aspect * right + ny * tanHalf * up);
             const double far = camera.zfar / std::max(glm::dot(v, forward), 1e-6);
             const minmax::PixelCoordinates<double> p = minmax::pixelCoordinates(frame, v, far);
             if (p.beta < angle || minmax::kPiD - p.beta < angle || p.end < shortRay) {
@@ -67,9 +67,10 @@ const char* rectifyShader(const scene::Scene& scene) {
         case scene::LightType::Spot:
             if (!shadowed) {
                 if (scene.light.texture) {
-                    fail("{}: --method minmax: a projector texture on a scene without geometry "
-                         "is not supported yet",
-                         scene.source);
+                    fail(
+                        "{}: --method minmax: a projector texture on a scene without geometry "
+                        "is not supported yet",
+                        scene.source);
                 }
                 return "minmax/rectify_spot_unshadowed.frag";
             }
@@ -99,9 +100,10 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     }
     const uint32_t terms = state->tables ? state->tables->terms : 0;
     if (state->textured && setup.slices * terms > dx9::kMaxImageSide) {
-        fail("--slices {} with {} SVD terms: a spot light's per-row tables are slices x terms = "
-             "{} texels high, above the {} a DX9-class texture allows; lower --slices or --terms",
-             setup.slices, terms, setup.slices * terms, dx9::kMaxImageSide);
+        fail(
+            "--slices {} with {} SVD terms: a spot light's per-row tables are slices x terms = "
+            "{} texels high, above the {} a DX9-class texture allows; lower --slices or --terms",
+            setup.slices, terms, setup.slices * terms, dx9::kMaxImageSide);
     }
 
     // Level widths and the atlas layout (engine/minmax/minmax_tree_cpu.hpp).
@@ -125,8 +127,8 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     u.grid = glm::vec4(f.slices, f.columns, f.columnWidth, f.fullCircle ? 1.0f : 0.0f);
     if (state->tables) {
         const minmax::ScatteringTables& t = *state->tables;
-        u.tables = glm::vec4(float(t.terms), float(t.betaStart), float(t.betaEnd),
-                             float(t.betaTableSize));
+        u.tables =
+            glm::vec4(float(t.terms), float(t.betaStart), float(t.betaEnd), float(t.betaTableSize));
     }
     u.march = glm::vec4(float(settings.epipoleAngle),
                         state->epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f,
@@ -136,8 +138,8 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     for (size_t k = 0; k < state->levelOffset.size() && k < 16; ++k) {
         u.levelOffset[k].value = float(state->levelOffset[k]);
     }
-    state->uniformBuffer =
-        std::make_unique<vk::Buffer>(context, sizeof(MinmaxUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    state->uniformBuffer = std::make_unique<vk::Buffer>(context, sizeof(MinmaxUniforms),
+                                                        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     std::memcpy(state->uniformBuffer->mapped(), &u, sizeof(u));
 
     if (state->tables) {
@@ -172,9 +174,10 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     fg::ImageHandle s;
     fg::ImageHandle t;
     graph.addPass("rectify", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        s = b.writeColor(b.create("rectified-S", {.width = columns, .height = slices,
-                                                  .format = VK_FORMAT_R32_SFLOAT}),
-                         0);
+        s = b.writeColor(
+            b.create("rectified-S",
+                     {.width = columns, .height = slices, .format = VK_FORMAT_R32_SFLOAT}),
+            0);
         if (state.textured) {
             t = b.writeColor(b.create("rectified-T", {.width = columns, .height = slices}), 1);
         }
@@ -215,41 +218,46 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     const size_t levels = state.levelWidth.size();
     for (size_t k = 1; k < levels; ++k) {
         const size_t parity = k % 2;
-        graph.addPass(fmt::format("minmax level {}", k), fg::PassForm::Fragment,
-                      [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-            const fg::ImageHandle source = k == 1 ? s : atlas[1 - parity];
-            b.read(source, sampled);
-            const bool first = !atlas[parity].valid();
-            if (first) {
-                atlas[parity] = b.create(parity == 1 ? "minmax-odd-levels" : "minmax-even-levels",
-                                         {.width = state.atlasWidth, .height = slices,
-                                          .format = VK_FORMAT_R32G32_SFLOAT});
-            }
-            atlas[parity] = b.writeColor(atlas[parity], 0,
-                                         first ? fg::LoadOp::Clear : fg::LoadOp::Load);
-            const float sourceWidth = k == 1 ? float(columns) : float(state.atlasWidth);
-            const glm::vec4 sourceInfo(float(state.levelOffset[k - 1]), float(state.levelWidth[k - 1]),
-                                       sourceWidth, k == 1 ? 1.0f : 0.0f);
-            const glm::vec4 targetInfo(float(state.levelOffset[k]), float(slices), 0.0f, 0.0f);
-            const uint32_t x = state.levelOffset[k];
-            const uint32_t width = state.levelWidth[k];
-            return [&resources, source, sourceInfo, targetInfo, x, width, slices](fg::PassContext& ctx) {
-                const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                    {.fragmentShader = "minmax/minmax_level.frag",
-                     .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
-                     .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
-                     .pushConstantBytes = 2 * sizeof(glm::vec4)});
-                vk::DescriptorWrites writes;
-                writes.sampled(0, ctx.image(source).view, resources.nearest);
-                VkCommandBuffer cmd = ctx.commandBuffer();
-                pipeline.bind(cmd);
-                pipeline.push(cmd, writes);
-                const glm::vec4 params[2] = {sourceInfo, targetInfo};
-                pipeline.pushConstants(cmd, params, sizeof(params));
-                setScissor(cmd, x, width, slices);  // only this level's range of the atlas
-                vkCmdDraw(cmd, 3, 1, 0, 0);
-            };
-        });
+        graph.addPass(
+            fmt::format("minmax level {}", k), fg::PassForm::Fragment,
+            [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+                const fg::ImageHandle source = k == 1 ? s : atlas[1 - parity];
+                b.read(source, sampled);
+                const bool first = !atlas[parity].valid();
+                if (first) {
+                    atlas[parity] =
+                        b.create(parity == 1 ? "minmax-odd-levels" : "minmax-even-levels",
+                                 {.width = state.atlasWidth,
+                                  .height = slices,
+                                  .format = VK_FORMAT_R32G32_SFLOAT});
+                }
+                atlas[parity] =
+                    b.writeColor(atlas[parity], 0, first ? fg::LoadOp::Clear : fg::LoadOp::Load);
+                const float sourceWidth = k == 1 ? float(columns) : float(state.atlasWidth);
+                const glm::vec4 sourceInfo(float(state.levelOffset[k - 1]),
+                                           float(state.levelWidth[k - 1]), sourceWidth,
+                                           k == 1 ? 1.0f : 0.0f);
+                const glm::vec4 targetInfo(float(state.levelOffset[k]), float(slices), 0.0f, 0.0f);
+                const uint32_t x = state.levelOffset[k];
+                const uint32_t width = state.levelWidth[k];
+                return [&resources, source, sourceInfo, targetInfo, x, width,
+                        slices](fg::PassContext& ctx) {
+                    const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                        {.fragmentShader = "minmax/minmax_level.frag",
+                         .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
+                         .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
+                         .pushConstantBytes = 2 * sizeof(glm::vec4)});
+                    vk::DescriptorWrites writes;
+                    writes.sampled(0, ctx.image(source).view, resources.nearest);
+                    VkCommandBuffer cmd = ctx.commandBuffer();
+                    pipeline.bind(cmd);
+                    pipeline.push(cmd, writes);
+                    const glm::vec4 params[2] = {sourceInfo, targetInfo};
+                    pipeline.pushConstants(cmd, params, sizeof(params));
+                    setScissor(cmd, x, width, slices);  // only this level's range of the atlas
+                    vkCmdDraw(cmd, 3, 1, 0, 0);
+                };
+            });
     }
 
     // Prefix sums of Gamma_i T per row (spot lights), by log-step passes.
@@ -263,142 +271,154 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         const uint32_t terms = state.tables->terms;
         const fg::ImageDesc desc{.width = columns + 1, .height = slices * terms};
         const fg::ImageHandle gammaColumn = importTable("svd-Gamma-per-column", *state.gammaColumn);
-        graph.addPass("prefix init", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-            b.read(t, sampled);
-            b.read(gammaColumn, sampled);
-            prefix = b.writeColor(b.create("prefix-0", desc), 0);
-            const fg::ImageHandle tHandle = t;
-            return [&resources, pushUniforms, tHandle, gammaColumn](fg::PassContext& ctx) {
-                const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                    {.fragmentShader = "minmax/prefix_init.frag",
-                     .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                                  {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
-                vk::DescriptorWrites writes;
-                pushUniforms(writes);
-                writes.sampled(1, ctx.image(tHandle).view, resources.nearest);
-                writes.sampled(2, ctx.image(gammaColumn).view, resources.nearest);
-                pipeline.bind(ctx.commandBuffer());
-                pipeline.push(ctx.commandBuffer(), writes);
-                vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
-            };
-        });
+        graph.addPass(
+            "prefix init", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+                b.read(t, sampled);
+                b.read(gammaColumn, sampled);
+                prefix = b.writeColor(b.create("prefix-0", desc), 0);
+                const fg::ImageHandle tHandle = t;
+                return [&resources, pushUniforms, tHandle, gammaColumn](fg::PassContext& ctx) {
+                    const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                        {.fragmentShader = "minmax/prefix_init.frag",
+                         .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
+                         .bindings = {
+                             {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                             {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                             {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
+                    vk::DescriptorWrites writes;
+                    pushUniforms(writes);
+                    writes.sampled(1, ctx.image(tHandle).view, resources.nearest);
+                    writes.sampled(2, ctx.image(gammaColumn).view, resources.nearest);
+                    pipeline.bind(ctx.commandBuffer());
+                    pipeline.push(ctx.commandBuffer(), writes);
+                    vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+                };
+            });
         uint32_t step = 0;
         for (uint32_t offset = 1; offset < columns + 1; offset *= 2, ++step) {
             graph.addPass(fmt::format("prefix step {}", step), fg::PassForm::Fragment,
                           [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-                const fg::ImageHandle source = prefix;
-                b.read(source, sampled);
-                prefix = b.writeColor(b.create(fmt::format("prefix-{}", step + 1), desc), 0);
-                const glm::vec4 size(float(desc.width), float(desc.height), float(offset), 0.0f);
-                return [&resources, source, size](fg::PassContext& ctx) {
-                    const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                        {.fragmentShader = "minmax/prefix_step.frag",
-                         .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                         .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
-                         .pushConstantBytes = sizeof(glm::vec4)});
-                    vk::DescriptorWrites writes;
-                    writes.sampled(0, ctx.image(source).view, resources.nearest);
-                    pipeline.bind(ctx.commandBuffer());
-                    pipeline.push(ctx.commandBuffer(), writes);
-                    pipeline.pushConstants(ctx.commandBuffer(), size);
-                    vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
-                };
-            });
+                              const fg::ImageHandle source = prefix;
+                              b.read(source, sampled);
+                              prefix = b.writeColor(
+                                  b.create(fmt::format("prefix-{}", step + 1), desc), 0);
+                              const glm::vec4 size(float(desc.width), float(desc.height),
+                                                   float(offset), 0.0f);
+                              return [&resources, source, size](fg::PassContext& ctx) {
+                                  const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                                      {.fragmentShader = "minmax/prefix_step.frag",
+                                       .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
+                                       .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                     kFragment}},
+                                       .pushConstantBytes = sizeof(glm::vec4)});
+                                  vk::DescriptorWrites writes;
+                                  writes.sampled(0, ctx.image(source).view, resources.nearest);
+                                  pipeline.bind(ctx.commandBuffer());
+                                  pipeline.push(ctx.commandBuffer(), writes);
+                                  pipeline.pushConstants(ctx.commandBuffer(), size);
+                                  vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+                              };
+                          });
         }
     }
 
     // The traversal.
     fg::ImageHandle scatter;
-    graph.addPass("minmax scatter", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        const fg::ImageHandle image =
-            target.valid() ? target : b.create("scatter", {.width = inputs.width, .height = inputs.height});
-        b.read(inputs.surfaceDistance, sampled);
-        b.read(s, sampled);
-        for (const fg::ImageHandle& level : atlas) {
-            if (level.valid()) {
-                b.read(level, sampled);
+    graph.addPass(
+        "minmax scatter", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            const fg::ImageHandle image =
+                target.valid()
+                    ? target
+                    : b.create("scatter", {.width = inputs.width, .height = inputs.height});
+            b.read(inputs.surfaceDistance, sampled);
+            b.read(s, sampled);
+            for (const fg::ImageHandle& level : atlas) {
+                if (level.valid()) {
+                    b.read(level, sampled);
+                }
             }
-        }
-        if (bTable.valid()) {
-            b.read(bTable, sampled);
-            b.read(prefix, sampled);
-        }
-        scatter = b.writeColor(image, 0, fg::LoadOp::Clear);
-        const bool directional = state.setup.directional;
-        const fg::ImageHandle distance = inputs.surfaceDistance;
-        const fg::ImageHandle sHandle = s;
-        const fg::ImageHandle odd = atlas[1].valid() ? atlas[1] : s;
-        const fg::ImageHandle even = atlas[0].valid() ? atlas[0] : s;
-        const fg::ImageHandle bHandle = bTable;
-        const fg::ImageHandle pHandle = prefix;
-        return [&resources, pushUniforms, directional, distance, sHandle, odd, even, bHandle,
-                pHandle](fg::PassContext& ctx) {
-            std::vector<vk::Binding> bindings{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                                              {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}};
-            for (uint32_t binding : {3u, 4u, 6u, 7u, 8u, 9u}) {
-                bindings.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment});
+            if (bTable.valid()) {
+                b.read(bTable, sampled);
+                b.read(prefix, sampled);
             }
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                {.fragmentShader = directional ? "minmax/scatter_directional.frag"
-                                               : "minmax/scatter_epipolar.frag",
-                 .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                 .bindings = bindings});
-            vk::DescriptorWrites writes;
-            pushUniforms(writes);
-            writes.sampled(3, ctx.image(distance).view, resources.nearest);
-            writes.sampled(4, ctx.image(sHandle).view, resources.nearest);
-            writes.sampled(6, ctx.image(odd).view, resources.nearest);
-            writes.sampled(7, ctx.image(even).view, resources.nearest);
-            if (bHandle.valid()) {
-                writes.sampled(8, ctx.image(bHandle).view, resources.nearest);
-                writes.sampled(9, ctx.image(pHandle).view, resources.nearest);
-            }
-            pipeline.bind(ctx.commandBuffer());
-            pipeline.push(ctx.commandBuffer(), writes);
-            vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
-        };
-    });
+            scatter = b.writeColor(image, 0, fg::LoadOp::Clear);
+            const bool directional = state.setup.directional;
+            const fg::ImageHandle distance = inputs.surfaceDistance;
+            const fg::ImageHandle sHandle = s;
+            const fg::ImageHandle odd = atlas[1].valid() ? atlas[1] : s;
+            const fg::ImageHandle even = atlas[0].valid() ? atlas[0] : s;
+            const fg::ImageHandle bHandle = bTable;
+            const fg::ImageHandle pHandle = prefix;
+            return [&resources, pushUniforms, directional, distance, sHandle, odd, even, bHandle,
+                    pHandle](fg::PassContext& ctx) {
+                std::vector<vk::Binding> bindings{
+                    {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                    {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}};
+                for (uint32_t binding : {3u, 4u, 6u, 7u, 8u, 9u}) {
+                    bindings.push_back(
+                        {binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment});
+                }
+                const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                    {.fragmentShader = directional ? "minmax/scatter_directional.frag"
+                                                   : "minmax/scatter_epipolar.frag",
+                     .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
+                     .bindings = bindings});
+                vk::DescriptorWrites writes;
+                pushUniforms(writes);
+                writes.sampled(3, ctx.image(distance).view, resources.nearest);
+                writes.sampled(4, ctx.image(sHandle).view, resources.nearest);
+                writes.sampled(6, ctx.image(odd).view, resources.nearest);
+                writes.sampled(7, ctx.image(even).view, resources.nearest);
+                if (bHandle.valid()) {
+                    writes.sampled(8, ctx.image(bHandle).view, resources.nearest);
+                    writes.sampled(9, ctx.image(pHandle).view, resources.nearest);
+                }
+                pipeline.bind(ctx.commandBuffer());
+                pipeline.push(ctx.commandBuffer(), writes);
+                vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+            };
+        });
 
     if (!state.epipolePass) {
         return scatter;
     }
-    graph.addPass("epipole march", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        b.read(inputs.surfaceDistance, sampled);
-        if (inputs.shadowMap.valid()) {
-            b.read(inputs.shadowMap, sampled);
-        }
-        scatter = b.writeColor(scatter, 0, fg::LoadOp::Load);
-        const std::string shader =
-            fmt::format("minmax/epipole_{}.frag", shaderSuffix(shadowVariantFor(scene)));
-        const fg::ImageHandle distance = inputs.surfaceDistance;
-        const fg::ImageHandle shadowMap = inputs.shadowMap;
-        const bool textured = shadowVariantFor(scene) == ShadowVariant::Map2DTextured;
-        return [&resources, pushUniforms, shader, distance, shadowMap, textured](fg::PassContext& ctx) {
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                {.fragmentShader = shader,
-                 .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                 .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                              {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                              {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                              {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
-            vk::DescriptorWrites writes;
-            pushUniforms(writes);
-            if (shadowMap.valid()) {
-                writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
+    graph.addPass(
+        "epipole march", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            b.read(inputs.surfaceDistance, sampled);
+            if (inputs.shadowMap.valid()) {
+                b.read(inputs.shadowMap, sampled);
             }
-            if (textured) {
-                writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
-            }
-            writes.sampled(3, ctx.image(distance).view, resources.nearest);
-            pipeline.bind(ctx.commandBuffer());
-            pipeline.push(ctx.commandBuffer(), writes);
-            vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
-        };
-    });
+            scatter = b.writeColor(scatter, 0, fg::LoadOp::Load);
+            const std::string shader =
+                fmt::format("minmax/epipole_{}.frag", shaderSuffix(shadowVariantFor(scene)));
+            const fg::ImageHandle distance = inputs.surfaceDistance;
+            const fg::ImageHandle shadowMap = inputs.shadowMap;
+            const bool textured = shadowVariantFor(scene) == ShadowVariant::Map2DTextured;
+            return [&resources, pushUniforms, shader, distance, shadowMap,
+                    textured](fg::PassContext& ctx) {
+                const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                    {.fragmentShader = shader,
+                     .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
+                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
+                vk::DescriptorWrites writes;
+                pushUniforms(writes);
+                if (shadowMap.valid()) {
+                    writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
+                }
+                if (textured) {
+                    writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
+                }
+                writes.sampled(3, ctx.image(distance).view, resources.nearest);
+                pipeline.bind(ctx.commandBuffer());
+                pipeline.push(ctx.commandBuffer(), writes);
+                vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+            };
+        });
     return scatter;
 }
 

@@ -27,8 +27,8 @@ struct MinmaxFrameState {
     minmax::EpipolarSetup setup;
     std::optional<minmax::ScatteringTables> tables;  ///< point and spot lights
     MinmaxUniforms uniforms{};
-    bool textured = false;      ///< spot light: per-row prefix sums of Gamma_i T
-    bool epipolePass = false;   ///< some pixel is ray-marched instead of traversed
+    bool textured = false;              ///< spot light: per-row prefix sums of Gamma_i T
+    bool epipolePass = false;           ///< some pixel is ray-marched instead of traversed
     std::vector<uint32_t> levelWidth;   ///< per level (0 = S itself)
     std::vector<uint32_t> levelOffset;  ///< per level, x offset in its atlas
     uint32_t atlasWidth = 1;

@@ -11,8 +11,8 @@ struct MinmaxUniforms {
     glm::vec4 u2;      // xyz; w = alphaSpan
     glm::vec4 grid;    // slices, columns, columnWidth, fullCircle
     glm::vec4 tables;  // terms, betaStart, betaEnd, betaTableSize
-    glm::vec4 march;   // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
-    glm::vec4 tree;    // levels, atlasWidth, directional, textured
+    glm::vec4 march;  // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
+    glm::vec4 tree;   // levels, atlasWidth, directional, textured
     struct Padded {
         float value;
         float pad[3];

@@ -41,8 +41,8 @@ fg::ImageHandle addRaymarchPass(fg::FrameGraph& graph, const PassResources& reso
         out = compute ? builder.write(scatter, fg::access::kStorageWriteCompute)
                       : builder.writeColor(scatter, 0);
         const ShadowVariant variant = shadowVariantFor(resources.gpuScene.scene());
-        const std::string shader =
-            fmt::format("raymarch/raymarch_{}.{}", shaderSuffix(variant), compute ? "comp" : "frag");
+        const std::string shader = fmt::format("raymarch/raymarch_{}.{}", shaderSuffix(variant),
+                                               compute ? "comp" : "frag");
         return [&resources, shader, compute, variant, surfaceDistance, shadowMap, scatter, width,
                 height](fg::PassContext& ctx) {
             VkCommandBuffer cmd = ctx.commandBuffer();

@@ -18,15 +18,16 @@ struct ShadowParams {
 constexpr std::array<const char*, 6> kFaceNames{"+x", "-x", "+y", "-y", "+z", "-z"};
 
 vk::GraphicsPipelineDesc pipelineDesc() {
-    return {.vertexShader = "shadow/shadow_map.vert",
-            .fragmentShader = "shadow/shadow_map.frag",
-            .colorFormats = {VK_FORMAT_R32_SFLOAT},
-            .depthFormat = VK_FORMAT_D32_SFLOAT,
-            .vertexInput = {sizeof(scene::Vertex),
-                            {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)}}},
-            .depthTest = true,
-            .depthWrite = true,
-            .pushConstantBytes = sizeof(ShadowParams)};
+    return {
+        .vertexShader = "shadow/shadow_map.vert",
+        .fragmentShader = "shadow/shadow_map.frag",
+        .colorFormats = {VK_FORMAT_R32_SFLOAT},
+        .depthFormat = VK_FORMAT_D32_SFLOAT,
+        .vertexInput = {sizeof(scene::Vertex),
+                        {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)}}},
+        .depthTest = true,
+        .depthWrite = true,
+        .pushConstantBytes = sizeof(ShadowParams)};
 }
 
 }  // namespace
@@ -54,7 +55,8 @@ fg::ImageHandle addShadowMapPasses(fg::FrameGraph& graph, const PassResources& r
             far.float32[0] = scene::kNoOccluder;
             map = builder.writeColor(map, 0, fg::LoadOp::Clear, far, 0, face);
             const fg::ImageHandle depth = builder.create(
-                projection.faces == 6 ? fmt::format("shadow-depth {}", kFaceNames[face]) : "shadow-depth",
+                projection.faces == 6 ? fmt::format("shadow-depth {}", kFaceNames[face])
+                                      : "shadow-depth",
                 {.width = size, .height = size, .format = VK_FORMAT_D32_SFLOAT});
             (void)builder.writeDepth(depth, fg::LoadOp::Clear, 1.0f);
 
