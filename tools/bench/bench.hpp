@@ -24,8 +24,10 @@ struct Size {
 };
 
 struct BenchConfig {
-    /// Error images are small because the CPU reference costs about 1 ms per pixel with a
-    /// shadow map on lavapipe's machine: 128x128 is ~16 s per scene, 512x512 would be minutes.
+    /// Error images are small because the CPU reference dominates their cost: on 2 cores with
+    /// lavapipe it took 2-7 s per scene at 128x128 (idle to busy machine) and 11-15 s at
+    /// 256x256, so 512x512 would be about a minute per scene. The step counts found at 128x128
+    /// and 256x256 agree (docs/results.md).
     Size errorSize{128, 128};
     Size timingSize{512, 512};
     /// One map for everything: the reference reads the GPU's map, so the error measures the

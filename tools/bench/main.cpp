@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -55,6 +58,13 @@ vs::bench::Size parseSize(const std::string& text, const std::string& flag) {
     return {parseSide(view.substr(0, x), flag, text), parseSide(view.substr(x + 1), flag, text)};
 }
 
+/// The 1-minute load average from /proc/loadavg, or -1 where there is none.
+double loadAverage() {
+    std::ifstream file("/proc/loadavg");
+    double load = -1.0;
+    return file >> load ? load : -1.0;
+}
+
 std::string commandLine(int argc, char** argv) {
     std::string out;
     for (int i = 0; i < argc; ++i) {
@@ -98,6 +108,8 @@ int run(const Options& o, const std::string& command) {
     }
     vs::bench::RunInfo info;
     info.command = command;
+    info.loadAtStart = loadAverage();
+    info.cpus = std::thread::hardware_concurrency();
     info.config.errorSize = parseSize(o.errorSize, "--error-size");
     info.config.timingSize = parseSize(o.size, "--size");
     info.config.shadowSize = o.shadowSize;
@@ -122,10 +134,12 @@ int run(const Options& o, const std::string& command) {
     fmt::print(stderr, "volshadow-bench: device {}\n", info.device);
 
     std::vector<vs::bench::SceneResult> results;
+    results.reserve(files.size());
     const auto log = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
     for (const std::filesystem::path& file : files) {
         results.push_back(vs::bench::measureScene(context, file, info.config, log));
     }
+    info.loadAtEnd = loadAverage();
     fmt::print("{}", vs::bench::markdownReport(info, results));
     if (!o.json.empty()) {
         vs::writeTextFileAtomically(o.json, vs::bench::jsonReport(info, results));
@@ -133,9 +147,7 @@ int run(const Options& o, const std::string& command) {
     return kExitOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int parseAndRun(int argc, char** argv) {
     Options o;
     CLI::App app{
         "volshadow-bench: the 1D min-max method against ray marching at equal error. Per "
@@ -145,8 +157,8 @@ int main(int argc, char** argv) {
         "Exit codes: 0 success; 1 bad input or a rendering failure; 2 malformed command line."};
     app.add_option("--scenes", o.scenes, "folder of the shipped scenes")->capture_default_str();
     app.add_option("--error-size", o.errorSize,
-                   "WIDTHxHEIGHT of the error images; the CPU reference costs ~1 ms per pixel, "
-                   "so 512x512 takes minutes per scene")
+                   "WIDTHxHEIGHT of the error images; the CPU reference's time grows with the "
+                   "pixels (2-7 s per scene at 128x128 on 2 cores)")
         ->capture_default_str();
     app.add_option("--size", o.size, "WIDTHxHEIGHT of the timed frames")->capture_default_str();
     app.add_option("--shadow-size", o.shadowSize,
@@ -167,13 +179,22 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? kExitOk : kExitUsage;
     }
+    return run(o, commandLine(argc, argv));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Everything, the command-line setup included, inside the handlers: no exception leaves
+    // main, so a failure always ends with a message and exit code 1.
     try {
-        return run(o, commandLine(argc, argv));
+        return parseAndRun(argc, argv);
     } catch (const vs::Error& e) {
-        fmt::print(stderr, "volshadow-bench: error: {}\n", e.what());
-        return kExitError;
+        std::fprintf(stderr, "volshadow-bench: error: %s\n", e.what());
     } catch (const std::exception& e) {
-        fmt::print(stderr, "volshadow-bench: unexpected error: {}\n", e.what());
-        return kExitError;
+        std::fprintf(stderr, "volshadow-bench: unexpected error: %s\n", e.what());
+    } catch (...) {
+        std::fprintf(stderr, "volshadow-bench: unexpected error\n");
     }
+    return kExitError;
 }

@@ -80,6 +80,10 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     const BenchConfig& c = info.config;
     std::string out;
     out += fmt::format("Device: {}\n\n    {}\n\n", info.device, info.command);
+    if (info.loadAtStart >= 0.0 && info.loadAtEnd >= 0.0) {
+        out += fmt::format("Load average (1 min) at start / end: {:.2f} / {:.2f} on {} CPUs.\n\n",
+                           info.loadAtStart, info.loadAtEnd, info.cpus);
+    }
     out += fmt::format(
         "Error: relative L1 of the scatter AOV at {}x{} against the CPU reference on the same "
         "{} shadow map. Time: GPU ms at {}x{}, {} shadow map, median of {} frames after a "
@@ -171,6 +175,9 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
     const nlohmann::json json{
         {"device", info.device},
         {"command", info.command},
+        {"load_average_start", info.loadAtStart},
+        {"load_average_end", info.loadAtEnd},
+        {"cpus", info.cpus},
         {"error_metric", "relative L1 of the scatter AOV against the CPU reference"},
         {"error_size", {c.errorSize.width, c.errorSize.height}},
         {"timing_size", {c.timingSize.width, c.timingSize.height}},

@@ -11,6 +11,11 @@ namespace vs::bench {
 struct RunInfo {
     std::string device;   ///< VkPhysicalDeviceProperties::deviceName
     std::string command;  ///< the command line, as typed
+    /// 1-minute load average at the start and end of the run (negative: unknown). Lavapipe
+    /// shares the CPUs with whatever else runs, so a busy machine slows every pass.
+    double loadAtStart = -1.0;
+    double loadAtEnd = -1.0;
+    unsigned cpus = 0;
     BenchConfig config;
 };
 
