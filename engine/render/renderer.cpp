@@ -102,6 +102,8 @@ struct Renderer::Impl {
         const uint32_t w = settings.width;
         const uint32_t h = settings.height;
         const bool reference = settings.method == Method::Reference;
+        // A frame's min-max state lives until the next frame; any other frame has none.
+        minmax.reset();
         const fg::Access& readable = fg::access::kTransferSrc;
 
         fg::ImageHandle shadowTarget;

@@ -64,6 +64,17 @@ INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxScenes,
 
 class Minmax : public GpuTest {};
 
+TEST_F(Minmax, ARendererSwitchesBackToRayMarching) {
+    const scene::Scene scene = shipped("colonnade.gltf");
+    render::Renderer renderer(context(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Raymarch, 32, 24);
+    const std::string before = renderer.describeGraph(s, false);
+    (void)renderer.render(scatterSettings(render::Method::Minmax, 32, 24));
+    const render::FrameResult after = renderer.render(s);
+    EXPECT_EQ(after.graphText, before) << "a min-max frame left its passes behind";
+    EXPECT_FALSE(after.minmax.has_value());
+}
+
 TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
     const scene::Scene scene = shipped("colonnade.gltf");
     render::Renderer renderer(context(), scene);
