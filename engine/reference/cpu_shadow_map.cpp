@@ -7,24 +7,7 @@
 
 namespace vs::reference {
 
-namespace {
-
-// Vulkan's cube-face axes, as in light_projection.cpp (s, t, major): a direction
-// m + a s + b t lands at face coordinates (a, b) in [-1, 1]. The tests check the round trip
-// through scene::projectToShadowMap.
-struct CubeFace {
-    glm::dvec3 s, t, m;
-};
-constexpr std::array<CubeFace, 6> kCubeFaces{{
-    {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},
-    {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},
-    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-    {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
-    {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
-    {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},
-}};
-
-}  // namespace
+using scene::kCubeFaces;
 
 TexelRay shadowTexelRay(const scene::LightProjection& p, uint32_t size, uint32_t face, uint32_t i,
                         uint32_t j) {
@@ -44,7 +27,7 @@ TexelRay shadowTexelRay(const scene::LightProjection& p, uint32_t size, uint32_t
         case scene::LightType::Point:
             break;
     }
-    const CubeFace& f = kCubeFaces[face];
+    const scene::CubeFaceAxes& f = kCubeFaces[face];
     return {p.origin, glm::normalize(f.m + a * f.s + b * f.t)};
 }
 

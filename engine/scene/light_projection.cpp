@@ -9,20 +9,6 @@ namespace vs::scene {
 
 namespace {
 
-// Vulkan's cube-face selection (spec, "Cube Map Face Selection"): for face f, the major axis
-// m, and the s and t axes whose ratios to |m| give the face coordinates.
-struct CubeFace {
-    glm::dvec3 s, t, m;
-};
-constexpr std::array<CubeFace, 6> kCubeFaces{{
-    {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},
-    {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},
-    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-    {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
-    {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
-    {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},
-}};
-
 // A clip matrix from its rows, applied to (p - origin).
 glm::mat4 clipFromRows(const glm::dvec4& x, const glm::dvec4& y, const glm::dvec4& z,
                        const glm::dvec4& w, const glm::dvec3& origin) {
@@ -149,7 +135,7 @@ ShadowLookup projectToShadowMap(const LightProjection& p, uint32_t size, const g
     } else {
         face = d.z >= 0 ? 4 : 5;
     }
-    const CubeFace& f = kCubeFaces[face];
+    const CubeFaceAxes& f = kCubeFaces[face];
     const double ma = glm::dot(d, f.m);
     if (ma <= 0.0) {
         return out;  // the light's own position

@@ -46,6 +46,20 @@ struct LightProjection {
     std::array<glm::mat4, 6> viewProjection{};
 };
 
+/// Vulkan's cube-face selection (spec, "Cube Map Face Selection"): for face f, the major
+/// axis m, and the s and t axes whose ratios to |m| give the face coordinates.
+struct CubeFaceAxes {
+    glm::dvec3 s, t, m;
+};
+inline constexpr std::array<CubeFaceAxes, 6> kCubeFaces{{
+    {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}},
+    {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},
+    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+    {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
+    {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
+    {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}},
+}};
+
 /// The shadow-map layout for the scene's light. `bounds` limit the depth range.
 LightProjection makeLightProjection(const Scene& scene);
 
