@@ -32,6 +32,17 @@ set(gpu_env
   "VK_ICD_FILENAMES=${lavapipe_icd}"
   "VOLSHADOW_VALIDATE=1"
   "LVP_POISON_MEMORY=1")
+# gtest_discover_tests (CMake 3.25) hands PROPERTIES on as one flat list, so a list value
+# ("gpu;image", the environment) falls apart into stray properties: `ctest -L image` found no
+# test, and the environment stopped after its first entry. Each discovery instead names its
+# tests in a TEST_LIST variable, and a script that ctest runs after the discovered tests
+# (appended to TEST_INCLUDE_FILES at the end of this file) sets their properties.
+set(gpu_test_properties "${CMAKE_CURRENT_BINARY_DIR}/volshadow_gpu_test_properties.cmake")
+file(WRITE "${gpu_test_properties}" "")
+function(volshadow_gpu_test_properties list labels timeout)
+  file(APPEND "${gpu_test_properties}" "if(${list})\n  set_tests_properties(\${${list}} "
+    "PROPERTIES LABELS \"${labels}\" ENVIRONMENT \"${gpu_env}\" TIMEOUT ${timeout})\nendif()\n")
+endfunction()
 file(GLOB gpu_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp")
 list(FILTER gpu_sources EXCLUDE REGEX "gpu_main\\.cpp$")
 add_executable(volshadow_gpu_tests ${gpu_sources} "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
@@ -41,9 +52,8 @@ target_link_libraries(volshadow_gpu_tests PRIVATE
 target_include_directories(volshadow_gpu_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_gpu_tests PRIVATE
   VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(volshadow_gpu_tests
-  PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300
-  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(volshadow_gpu_tests TEST_LIST volshadow_gpu_cases DISCOVERY_TIMEOUT 60)
+volshadow_gpu_test_properties(volshadow_gpu_cases gpu 300)
 
 # Image tests: shipped scenes against stored reference images (tests/image/image_test.cpp).
 file(GLOB image_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp")
@@ -54,9 +64,8 @@ target_include_directories(volshadow_image_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_image_tests PRIVATE
   VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VOLSHADOW_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-gtest_discover_tests(volshadow_image_tests
-  PROPERTIES LABELS "gpu;image" ENVIRONMENT "${gpu_env}" TIMEOUT 600
-  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(volshadow_image_tests TEST_LIST volshadow_image_cases DISCOVERY_TIMEOUT 60)
+volshadow_gpu_test_properties(volshadow_image_cases "gpu;image" 600)
 
 # The harness itself must fail a run that produced a validation message: this binary makes
 # one on purpose and its ctest is expected to fail.
@@ -87,3 +96,6 @@ set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}
 add_test(NAME lint.clang_format
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint.clang_format PROPERTIES LABELS unit)
+
+# After every gtest_discover_tests: the properties of the discovered GPU tests.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${gpu_test_properties}")
