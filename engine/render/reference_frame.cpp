@@ -7,7 +7,8 @@
 
 namespace vs::render {
 
-FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& progress) {
+FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& progress,
+                                double* relativeErrorEstimate) {
     const uint32_t w = in.settings.width;
     const uint32_t h = in.settings.height;
 
@@ -43,6 +44,15 @@ FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& pro
             }
         });
 
+    if (relativeErrorEstimate != nullptr) {
+        double estimate = 0.0;
+        double scatter = 0.0;
+        for (size_t i = 0; i < images.scatter.data.size(); ++i) {
+            estimate += images.errorEstimate.data[i];
+            scatter += images.scatter.data[i];
+        }
+        *relativeErrorEstimate = scatter > 0.0 ? estimate / scatter : 0.0;
+    }
     switch (in.settings.aov) {
         case Aov::Scatter:
             return std::move(images.scatter);

@@ -21,6 +21,9 @@ struct ReferenceInputs {
     std::vector<float> surfaceRadiance;  ///< width * height * 4 (for the final AOV)
 };
 
-FloatImage renderReferenceFrame(const ReferenceInputs& inputs, const ProgressFn& progress);
+/// The requested AOV. `relativeErrorEstimate` (if given) receives the integrator's error
+/// bound summed over the image, relative to the summed scatter: sum(estimate) / sum(scatter).
+FloatImage renderReferenceFrame(const ReferenceInputs& inputs, const ProgressFn& progress,
+                                double* relativeErrorEstimate = nullptr);
 
 }  // namespace vs::render

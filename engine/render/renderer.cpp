@@ -307,7 +307,9 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
             inputs.shadowMap.insert(inputs.shadowMap.end(), texels.begin(), texels.end());
         }
     }
-    result.image = renderReferenceFrame(inputs, progress);
+    double estimate = 0.0;
+    result.image = renderReferenceFrame(inputs, progress, &estimate);
+    result.referenceErrorEstimate = estimate;
     return result;
 }
 

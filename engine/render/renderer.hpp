@@ -40,6 +40,9 @@ struct FrameResult {
     std::vector<vk::PassTime> passes;    ///< GPU time per pass of the last timed frame
     std::string graphText;               ///< the compiled graph that ran
     std::optional<MinmaxReport> minmax;  ///< with --method minmax and a medium
+    /// With --method reference: the integrator's error bound over the image, relative to
+    /// the in-scattered radiance (sum of per-pixel bounds / sum of scatter).
+    std::optional<double> referenceErrorEstimate;
 };
 
 class Renderer {

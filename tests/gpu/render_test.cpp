@@ -161,7 +161,10 @@ TEST_F(Render, ReferenceMatchesClosedFormWithoutOccluders) {
     render::RenderSettings settings =
         smallSettings(render::Method::Reference, render::Aov::Scatter, 1);
     settings.referenceTolerance = 1e-8;
-    const FloatImage image = renderer.render(settings).image;
+    const render::FrameResult frame = renderer.render(settings);
+    const FloatImage& image = frame.image;
+    ASSERT_TRUE(frame.referenceErrorEstimate.has_value());
+    EXPECT_LT(*frame.referenceErrorEstimate, 1e-6) << "the bound must reflect the tolerance";
     const glm::dvec3 toLight = s.light.position - s.camera.position;
     const double distance = glm::length(toLight);
     const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, s.camera.up));

@@ -79,6 +79,10 @@ int run(RenderOptions& o) {
         };
     }
     const render::FrameResult result = renderer.render(settings, timed ? o.repeat : 0, progress);
+    if (result.referenceErrorEstimate) {
+        fmt::print(stderr, "reference: error bound {:.3g} of the in-scattered radiance\n",
+                   *result.referenceErrorEstimate);
+    }
     if (result.minmax) {
         const render::MinmaxReport& m = *result.minmax;
         fmt::print(stderr,
