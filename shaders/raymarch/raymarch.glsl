@@ -51,6 +51,13 @@ vec3 marchRayNearLight(vec2 pixelCentre) {
     return frame.sigmaS.rgb * sum * dphi;
 }
 
+// A ray that comes closer to a point or spot light than this many steps is marched in phi
+// (marchRayNearLight). The 1/r^2 peak is a Lorentzian of width r_min, and the midpoint rule
+// misses it by about 2 exp(-2 pi r_min / ds) relative: 4e-3 at one step, 7e-6 at two, so the
+// switch changes no pixel visibly, and a ray starting next to the light (r_min -> 0) is no
+// longer a few samples on the flank of its peak (docs/numerics.md).
+const float kNearLightSteps = 2.0;
+
 vec3 marchRay(vec2 pixelCentre) {
     float surfaceDistance =
         textureLod(surfaceDistanceMap, pixelCentre * frame.imageSize.zw, 0.0).r;
@@ -58,6 +65,13 @@ vec3 marchRay(vec2 pixelCentre) {
     float len = rayLength(direction, surfaceDistance);
     int steps = int(frame.sigmaT.w);
     float ds = len / float(steps);
+    if (frame.lightPosition.w != kLightDirectional) {
+        vec3 toLight = frame.lightPosition.xyz - frame.cameraPosition.xyz;
+        float closest = clamp(dot(toLight, direction), 0.0, len);
+        if (length(toLight - closest * direction) < kNearLightSteps * ds) {
+            return marchRayNearLight(pixelCentre);
+        }
+    }
     vec3 sum = vec3(0.0);
     for (int i = 0; i < kMaxMarchSteps; ++i) {
         if (i >= steps) {
