@@ -8,7 +8,8 @@
 // S[j] > beta (algorithm.md 4; a node is wholly lit iff min > beta, wholly shadowed iff
 // max <= beta). The full columns [0, c_end), c_end = min(floor(x_end), columns - 1), are
 // walked in the tree; the last column c_end is partial and is lit over [c_end, x_end] iff
-// S[c_end] > beta. Lit stretches are merged into maximal runs and reported once each, so the
+// S[c_last] > beta, c_last = max(floor(x_end - 1/2), 0) the last column whose centre is not
+// beyond x_end. Lit stretches are merged into maximal runs and reported once each, so the
 // caller pays its prefix-sum reads per run, not per node.
 //
 // Walk: at column c on level k (node width 2^k), read node c / 2^k; lit or shadowed: step
@@ -17,7 +18,7 @@
 // c_end, so the odd-width end nodes' missing children are never read as if real).
 // Each node read is one iteration; after maxIterations, the rest [c, x_end] is marched in
 // fallbackSteps steps of q = ceil((c_end + 1 - c) / fallbackSteps) columns, each lit iff S at
-// its column c + m q + floor(q / 2) is > beta (exact when q = 1).
+// its column min(c + m q + floor(q / 2), c_last) is > beta (exact when q = 1).
 
 #include <algorithm>
 #include <cmath>
@@ -87,6 +88,13 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
         }
     }
 
+    // The last column whose centre is not beyond the ray's end. A ray that ends on a lit
+    // surface is lit right up to its end, while the light ray through the centre of its end
+    // column passes beyond that surface point when x_end is in the column's first half, and
+    // is shadowed there: judging the partial column by its own centre then drops up to half
+    // a column of light at every lit ray end (a quarter on average), which is most of the
+    // light when the lit stretch is short (the eye next to a spot light: -9% of the image).
+    const float cLast = std::max(std::floor(xEnd - 0.5f), 0.0f);
     if (c < cEnd) {
         result.boundHit = true;
         const float q = std::ceil((cEnd + 1.0f - c) / float(fallbackSteps));
@@ -95,12 +103,12 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             if (!(a < xEnd)) {
                 break;
             }
-            const float column = std::min(a + std::floor(0.5f * q), cEnd);
+            const float column = std::min(a + std::floor(0.5f * q), cLast);
             visit(readS(column) > beta, a);
         }
     } else if (xEnd > cEnd) {
         ++result.iterations;
-        visit(readS(cEnd) > beta, cEnd);
+        visit(readS(cLast) > beta, cEnd);
     }
     if (runStart >= 0.0f) {
         onRun(runStart, xEnd);

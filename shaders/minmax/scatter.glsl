@@ -165,6 +165,10 @@ void main() {
             gSize *= 0.5;
         }
     }
+    // The last column whose centre is not beyond the ray's end: a ray ending on a lit surface
+    // is lit up to its end, but the light ray through its end column's centre can pass beyond
+    // that point and be shadowed (engine/minmax/traversal_cpu.hpp).
+    float cLast = max(floor(xEnd - 0.5), 0.0);
     float status = 1.0;
     if (gC < gEnd) {
         status = 2.0;
@@ -175,10 +179,10 @@ void main() {
             if (float(m) >= steps || !(a < xEnd)) {
                 break;
             }
-            visit(readS(min(a + floor(0.5 * q), gEnd)) > gBeta, a);
+            visit(readS(min(a + floor(0.5 * q), cLast)) > gBeta, a);
         }
     } else if (xEnd > gEnd) {
-        visit(readS(gEnd) > gBeta, gEnd);
+        visit(readS(cLast) > gBeta, gEnd);
     }
     if (gRunStart >= 0.0) {
         addRun(gRunStart, xEnd);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -45,8 +46,12 @@ RectifiedMap syntheticMap(uint32_t width, uint32_t slices, std::mt19937& rng) {
 std::vector<LitRun> bruteForce(const RectifiedMap& m, uint32_t row, float beta, float xEnd) {
     std::vector<LitRun> runs;
     xEnd = std::clamp(xEnd, 0.0f, float(m.columns));
+    // A partial last column is judged by the last column whose centre is not beyond x_end
+    // (traversal_cpu.hpp: a ray ending on a lit surface is lit up to its end).
+    const auto cLast = static_cast<uint32_t>(std::max(std::floor(xEnd - 0.5f), 0.0f));
     for (uint32_t j = 0; float(j) < xEnd; ++j) {
-        if (m.s[size_t{row} * m.columns + j] > beta) {
+        const uint32_t judged = float(j + 1) > xEnd ? cLast : j;
+        if (m.s[size_t{row} * m.columns + judged] > beta) {
             const float b = std::min(float(j + 1), xEnd);
             if (!runs.empty() && runs.back().b == float(j)) {
                 runs.back().b = b;
