@@ -97,5 +97,24 @@ add_test(NAME lint.clang_format
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint.clang_format PROPERTIES LABELS unit)
 
+# Stability suite (issue 5): the hard cases of algorithm.md section 11 on lavapipe with the
+# same validated fixture. Label `stability`: the table of cases; `stability-heavy`: the
+# continuity sweeps, whose image size VOLSHADOW_SWEEP_SIZE (WxH) raises from the small default.
+file(GLOB stability_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp")
+add_executable(volshadow_stability_tests ${stability_sources}
+  "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/gpu/provoke.cpp")
+target_link_libraries(volshadow_stability_tests PRIVATE
+  volshadow_engine volshadow_test_support GTest::gtest volshadow_warnings)
+target_include_directories(volshadow_stability_tests PRIVATE "${test_support_dir}")
+target_compile_definitions(volshadow_stability_tests PRIVATE
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  VOLSHADOW_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(volshadow_stability_tests
+  TEST_FILTER "-Sweep*" TEST_LIST volshadow_stability_cases DISCOVERY_TIMEOUT 60)
+volshadow_gpu_test_properties(volshadow_stability_cases "gpu;stability" 300)
+gtest_discover_tests(volshadow_stability_tests
+  TEST_FILTER "Sweep*" TEST_LIST volshadow_stability_sweeps DISCOVERY_TIMEOUT 60)
+volshadow_gpu_test_properties(volshadow_stability_sweeps "gpu;stability-heavy" 900)
+
 # After every gtest_discover_tests: the properties of the discovered GPU tests.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${gpu_test_properties}")

@@ -1,0 +1,654 @@
+// The hard cases of algorithm.md section 11, one test per case (label `stability`). Each case
+// is a shipped scene (or a scene built in code) with its camera, light or medium moved to the
+// case, rendered with --method minmax, raymarch (fragment form) and raymarch (compute form).
+// Every case asserts
+//   - no NaN or Inf in any AOV (final, scatter, transmittance) of any method, and the
+//     transmittance in [0, 1];
+//   - the scatter AOV within the case's relative-L1 bound of the CPU reference on the same
+//     shadow map (a black reference: every method exactly black);
+//   - min-max bound hits as the case expects, and none unreported: lifting --max-iterations to
+//     65536 changes no pixel that the report calls traversed or marched, and hits nothing;
+//   - a bound looser than the defaults has a reason, and, where the case names one, a remedy
+//     (more steps, terms, columns) that brings the error within the default bound.
+// The table of cases with the measured errors is in docs/numerics.md; a failing case writes
+// its images to build/tests/stability-output/.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "gpu/gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "image/image_io.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_validation.hpp"
+#include "stability/stability_support.hpp"
+#include "support/test_scenes.hpp"
+
+namespace vs::test::stability {
+namespace {
+
+using scene::LightType;
+using Tune = std::function<void(render::RenderSettings&)>;
+
+struct Size {
+    uint32_t width = 48;
+    uint32_t height = 36;
+    double aspect() const { return double(width) / double(height); }
+};
+
+// Default bounds. Min-max at its defaults is within 2% of the same-map reference on every
+// shipped scene at 128x96 (tests/gpu/minmax_test.cpp); at 48x36 the pixels are coarser than
+// the shafts, and 3% holds every case without a stated reason. The ray march's 256 steps are
+// first order at shadow edges: 1.5-1.8% on the canopy (12 cm steps along 30 m rays across
+// 4 cm shadow-map texels), below 1% elsewhere.
+constexpr double kMinmax = 0.03;
+constexpr double kRaymarch = 0.02;
+
+struct StabilityCase {
+    const char* name;
+    std::function<scene::Scene(const Size&)> make;
+    double minmaxBound = kMinmax;      ///< relative L1 of min-max's scatter against the reference
+    double raymarchBound = kRaymarch;  ///< the same for the ray march (both forms)
+    /// Why a bound is looser than the default (required then).
+    const char* why = "";
+    /// Settings that bring a loosened case within the default bounds (tested when given).
+    Tune remedy = {};
+    Size size = {};
+    Tune tune = {};                  ///< settings of the case itself (map size, slices)
+    bool boundHitsExpected = false;  ///< the default --max-iterations is reached
+    /// Scale cases: the unscaled scene and k. The scaled scatter divided by radianceScale(k)
+    /// must be within the same bounds of the unscaled scene's reference.
+    std::function<scene::Scene()> unscaled = {};
+    double scale = 1.0;
+    /// No reference to compare with (its integral diverges): only finiteness is checked.
+    bool finiteOnly = false;
+};
+
+scene::Scene windowRoom() {
+    return shipped("window_room.gltf");
+}
+scene::Scene colonnade() {
+    return shipped("colonnade.gltf");
+}
+scene::Scene projector() {
+    return shipped("projector.gltf");
+}
+scene::Scene canopy() {
+    return shipped("canopy.gltf");
+}
+scene::Scene unshadowed() {
+    return shipped("unshadowed.gltf");
+}
+
+scene::Scene withG(scene::Scene s, double g) {
+    s.medium->g = g;
+    scene::validateScene(s);
+    return s;
+}
+
+scene::Scene withDepth(scene::Scene s, double opticalDepth) {
+    const double length = s.light.type == LightType::Directional ? s.camera.zfar : lightDistance(s);
+    setOpticalDepth(s, opticalDepth, length, 0.8);
+    return s;
+}
+
+scene::Scene scaledBy(scene::Scene s, double k) {
+    scaleScene(s, k);
+    return s;
+}
+
+// Outside the window room between the point light and the window: the light behind the eye.
+scene::Scene behindWindow() {
+    scene::Scene s = windowRoom();
+    s.camera.position = {0.4, 2.6, -6.5};
+    return s;
+}
+
+// Behind the colonnade's wall, in the spot cone 4 m down from the light, looking along it.
+scene::Scene behindWall() {
+    scene::Scene s = colonnade();
+    s.camera.position = s.light.position + 4.0 * s.light.direction + glm::dvec3(0.3, 0, 0);
+    return s;
+}
+
+// The camera just in front of the occluder plate, looking at it: every ray ends within a few
+// znear of the eye.
+scene::Scene closeUp(LightType type) {
+    scene::Scene s = occluderScene(type, 4.0);
+    s.camera.position = {0.3, 0.2, 1.02 * s.camera.znear};
+    s.camera.forward = {0, 0, -1};
+    s.camera.up = {0, 1, 0};
+    scene::validateScene(s);
+    return s;
+}
+
+// An occluder one shadow-map texel wide (1024 map): the spot map spans 2 * 3 tan(0.6) at the
+// plate, a cube face 2 * 3.
+scene::Scene oneTexel(LightType type) {
+    const double span = type == LightType::Spot ? 6.0 * std::tan(0.6) : 6.0;
+    return occluderScene(type, span / 1024.0);
+}
+
+// Reasons for the looser bounds (docs/numerics.md, "The table of cases").
+constexpr const char* kAngular =
+    "256 equal steps in s undersample angular features seen from the light (projector panes, "
+    "grate shadows) on rays that pass near it but not within the 2 steps that switch to phi";
+constexpr const char* kSliver =
+    "eye 1e-3 from a spot light: every ray's stretch beyond a few mm lies in gamma within "
+    "D sin(beta) of pi - beta, far below one SVD grid cell, so the tables cannot hold its "
+    "attenuation; N <= 4 at 1024 slices (DX9 height of the per-row tables)";
+constexpr const char* kDense =
+    "sigma_t D = 80: the kernel exp(-sigma_t D (sin b + sin g) / sin(b + g)) is a ridge along "
+    "beta ~ 0 narrower than the 64-grid cells next to the epipole; the signal is e^-80";
+constexpr const char* kDenseDirectional =
+    "sigma_t zfar = 80: the light comes from the first 1/sigma_t = 0.37 m of each ray, about 13 "
+    "h-columns (min-max) or 3 steps (ray march) of rays that span the far plane";
+constexpr const char* kBackward =
+    "g = -0.9: the backward peak lies along beta + gamma = pi, 4 SVD terms leave a 9.8% "
+    "residual, and the report says so";
+constexpr const char* kWide =
+    "1000x10 sees 177 degrees across: beta spans nearly [0, pi] (4 SVD terms leave 3.8%, "
+    "reported), and 256 steps in s undersample the grate's shadows seen from the light";
+constexpr const char* kOnePixel =
+    "one pixel: no averaging over an image; one ray through many shafts at 1024 columns "
+    "(min-max) or 256 steps (ray march)";
+constexpr const char* kGrate = "160 bars of 2 texels: 256 steps undersample the grate";
+
+void steps4096(render::RenderSettings& s) {
+    s.steps = 4096;
+}
+
+const std::vector<StabilityCase>& cases() {
+    static const std::vector<StabilityCase> list = [] {
+        std::vector<StabilityCase> l;
+        const auto add = [&l](StabilityCase c) { l.push_back(std::move(c)); };
+        // --- epipole positions ---
+        add({.name = "epipole_centre_point", .make = [](const Size& z) {
+                 scene::Scene s = windowRoom();
+                 aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_centre_spot",
+             .make =
+                 [](const Size& z) {
+                     scene::Scene s = projector();
+                     aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                     return s;
+                 },
+             .raymarchBound = 0.07,
+             .why = kAngular,
+             .remedy = steps4096});
+        add({.name = "epipole_centre_directional", .make = [](const Size& z) {
+                 scene::Scene s = canopy();
+                 aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
+        // On the outermost column of pixel centres, and on the screen's edge (half a pixel
+        // outside the centres: the rows switch from the full circle to an arc there).
+        add({.name = "epipole_edge_pixel_point", .make = [](const Size& z) {
+                 scene::Scene s = windowRoom();
+                 aimEpipoleAt(s, 1.0 - 1.0 / z.width, 0.2, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_edge_point", .make = [](const Size& z) {
+                 scene::Scene s = windowRoom();
+                 aimEpipoleAt(s, 1.0, 0.2, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_edge_directional", .make = [](const Size& z) {
+                 scene::Scene s = canopy();
+                 aimEpipoleAt(s, 0.3, 1.0, z.aspect());
+                 return s;
+             }});
+        // The shipped colonnade: just above the top edge (NDC (-0.05, 1.26)).
+        add({.name = "epipole_off_screen_spot", .make = [](const Size&) { return colonnade(); }});
+        add({.name = "epipole_far_point", .make = [](const Size& z) {
+                 scene::Scene s = windowRoom();
+                 aimEpipoleAt(s, 4.0, 0.5, z.aspect());
+                 return s;
+             }});
+        // The shipped canopy: NDC (-3.4, 10.5).
+        add({.name = "epipole_far_directional", .make = [](const Size&) { return canopy(); }});
+        // The light behind the eye: every beta > pi/2.
+        add({.name = "epipole_behind_point", .make = [](const Size& z) {
+                 scene::Scene s = behindWindow();
+                 aimAntiEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_behind_off_screen_point", .make = [](const Size& z) {
+                 scene::Scene s = behindWindow();
+                 aimAntiEpipoleAt(s, 1.5, 0.0, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_behind_spot", .make = [](const Size& z) {
+                 scene::Scene s = behindWall();
+                 aimAntiEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
+        add({.name = "epipole_behind_directional", .make = [](const Size& z) {
+                 scene::Scene s = canopy();
+                 aimAntiEpipoleAt(s, 0.2, 0.1, z.aspect());
+                 return s;
+             }});
+        // Light travelling parallel to the image plane: the epipole at infinity.
+        add({.name = "epipole_infinity_directional", .make = [](const Size&) {
+                 scene::Scene s = canopy();
+                 s.light.direction =
+                     glm::normalize(-0.87 * s.camera.up + 0.5 * cameraRight(s.camera));
+                 scene::validateScene(s);
+                 return s;
+             }});
+        // A point light in the camera's image plane through the eye.
+        add({.name = "epipole_infinity_point", .make = [](const Size&) {
+                 scene::Scene s = windowRoom();
+                 s.light.position =
+                     s.camera.position + 0.6 * cameraRight(s.camera) + 0.8 * s.camera.up;
+                 scene::validateScene(s);
+                 return s;
+             }});
+
+        // --- the eye next to the light (D -> 0) ---
+        add({.name = "eye_near_point", .make = [](const Size&) {
+                 scene::Scene s = windowRoom();
+                 const glm::dvec3 d = glm::normalize(
+                     s.camera.forward + 0.2 * cameraRight(s.camera) + 0.1 * s.camera.up);
+                 s.light.position = s.camera.position + 1e-3 * d;
+                 scene::validateScene(s);
+                 return s;
+             }});
+        // The eye exactly at the light: D = 0, so the epipolar frame is undefined (D is clamped
+        // to 1e-6 of the scene's size, l falls back to the camera's up) and 1/d^2 is infinite
+        // at the eye (the march's samples come within 1e-7 of the light: the 1e-12 clamp of
+        // d^2). The true radiance diverges (the integral of ds / s^2 from 0), so the
+        // reference has nothing to give: every AOV of every method must stay finite.
+        add({.name = "eye_at_point_light",
+             .make =
+                 [](const Size&) {
+                     scene::Scene s = windowRoom();
+                     s.light.position = s.camera.position;
+                     return s;
+                 },
+             .finiteOnly = true});
+        // On the cone's axis 1e-3 in front of the light, looking along the beam.
+        add({.name = "eye_near_spot_inside",
+             .make =
+                 [](const Size& z) {
+                     scene::Scene s = colonnade();
+                     s.light.position = s.camera.position - 1e-3 * s.light.direction;
+                     aimAntiEpipoleAt(s, 0.0, 0.0, z.aspect());
+                     return s;
+                 },
+             .minmaxBound = 0.06,
+             .why = kSliver,
+             .remedy =
+                 [](render::RenderSettings& s) {
+                     s.minmax.slices = 256;
+                     s.minmax.terms = 16;
+                 }});
+        // 1e-3 behind the light (outside the cone), looking along the beam.
+        add({.name = "eye_near_spot_outside",
+             .make =
+                 [](const Size& z) {
+                     scene::Scene s = colonnade();
+                     s.light.position = s.camera.position + 1e-3 * s.light.direction;
+                     aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                     return s;
+                 },
+             .minmaxBound = 0.12,
+             .why = kSliver});
+
+        // The eye inside the projector's beam (0.4 rad off its axis, inner cone 0.44) 6 m
+        // from the light, looking back at it: every ray starts in the textured light.
+        add({.name = "eye_in_projector_cone",
+             .make = [](const Size&) { return eyeAroundSpotAxis(projector(), 6.0, 0.40); },
+             .raymarchBound = 0.04,
+             .why = kAngular,
+             .remedy = steps4096});
+
+        // --- optical depth sigma_t D (albedo 0.8; directional: sigma_t zfar) and sigma_s = 0 ---
+        add({.name = "depth_0_point",
+             .make = [](const Size&) { return withDepth(windowRoom(), 0); }});
+        add({.name = "depth_1e-6_point",
+             .make = [](const Size&) { return withDepth(windowRoom(), 1e-6); }});
+        add({.name = "depth_1_point",
+             .make = [](const Size&) { return withDepth(windowRoom(), 1); }});
+        add({.name = "depth_20_point",
+             .make = [](const Size&) { return withDepth(windowRoom(), 20); }});
+        add({.name = "depth_80_point",
+             .make = [](const Size&) { return withDepth(windowRoom(), 80); },
+             .minmaxBound = 0.07,
+             .why = kDense,
+             .remedy =
+                 [](render::RenderSettings& s) {
+                     s.minmax.gridBeta = s.minmax.gridGamma = 256;
+                     s.minmax.terms = 16;
+                 }});
+        add({.name = "depth_1e-6_spot",
+             .make = [](const Size&) { return withDepth(colonnade(), 1e-6); }});
+        add({.name = "depth_20_spot",
+             .make = [](const Size&) { return withDepth(colonnade(), 20); }});
+        // sigma_t = 0 under a directional light: the closed-form lit runs divide by sigma_t.
+        add({.name = "depth_0_directional",
+             .make = [](const Size&) { return withDepth(canopy(), 0); }});
+        add({.name = "depth_1e-6_directional",
+             .make = [](const Size&) { return withDepth(canopy(), 1e-6); }});
+        add({.name = "depth_80_directional",
+             .make = [](const Size&) { return withDepth(canopy(), 80); },
+             .minmaxBound = 0.08,
+             .raymarchBound = 0.09,
+             .why = kDenseDirectional,
+             .remedy =
+                 [](render::RenderSettings& s) {
+                     s.minmax.columns = 4095;
+                     s.steps = 4096;
+                 }});
+        add({.name = "sigma_s_0_point", .make = [](const Size&) {
+                 scene::Scene s = windowRoom();
+                 s.medium->sigmaS = glm::dvec3(0.0);
+                 s.medium->sigmaA = glm::dvec3(0.06);
+                 return s;
+             }});
+
+        // --- phase function ---
+        add({.name = "g_-0.9_point",
+             .make = [](const Size&) { return withG(windowRoom(), -0.9); },
+             .minmaxBound = 0.12,
+             .why = kBackward,
+             .remedy = [](render::RenderSettings& s) { s.minmax.terms = 0; }});
+        add({.name = "g_0_point", .make = [](const Size&) { return withG(windowRoom(), 0.0); }});
+        add({.name = "g_0.5_point", .make = [](const Size&) { return withG(windowRoom(), 0.5); }});
+        add({.name = "g_0.9_point", .make = [](const Size&) { return withG(windowRoom(), 0.9); }});
+        add({.name = "g_0.9_spot", .make = [](const Size&) { return withG(colonnade(), 0.9); }});
+        add({.name = "g_0.9_directional",
+             .make = [](const Size&) { return withG(canopy(), 0.9); }});
+
+        // --- ray lengths ---
+        // The camera tilted up: the top of the image sees over the wall to the far plane.
+        add({.name = "far_plane_spot", .make = [](const Size& z) {
+                 scene::Scene s = colonnade();
+                 aimDirectionAt(s.camera, s.camera.forward, 0.0, -0.9, z.aspect());
+                 return s;
+             }});
+        // No geometry: every ray to the far plane, every row of S entirely lit.
+        add({.name = "far_plane_unshadowed", .make = [](const Size&) { return unshadowed(); }});
+        add({.name = "near_zero_rays_point",
+             .make = [](const Size&) { return closeUp(LightType::Point); }});
+        add({.name = "near_zero_rays_spot",
+             .make = [](const Size&) { return closeUp(LightType::Spot); }});
+        add({.name = "near_zero_rays_directional",
+             .make = [](const Size&) { return closeUp(LightType::Directional); }});
+
+        // --- occluders and rows ---
+        add({.name = "one_texel_occluder_point",
+             .make = [](const Size&) { return oneTexel(LightType::Point); }});
+        add({.name = "one_texel_occluder_spot",
+             .make = [](const Size&) { return oneTexel(LightType::Spot); }});
+        add({.name = "dense_grate_spot",
+             .make = [](const Size&) { return denseGrateScene(LightType::Spot, 160, 0.008); },
+             .raymarchBound = 0.10,
+             .why = kGrate,
+             .remedy = steps4096,
+             .boundHitsExpected = true});
+        add({.name = "dense_grate_point",
+             .make = [](const Size&) { return denseGrateScene(LightType::Point, 160, 0.012); },
+             .raymarchBound = 0.07,
+             .why = kGrate,
+             .remedy = steps4096,
+             .boundHitsExpected = true});
+        // The directional map spans the whole 12 m floor: the 1 cm bars are about a texel.
+        add({.name = "dense_grate_directional", .make = [](const Size&) {
+                 return denseGrateScene(LightType::Directional, 160, 0.01);
+             }});
+        // Camera outside the cone: many rows of S miss the map entirely (S = 0); the slices
+        // through the colonnade's wall (epipole_off_screen_spot) are entirely shadowed.
+        add({.name = "rows_unlit_projector",
+             .make = [](const Size&) { return projector(); },
+             .raymarchBound = 0.10,
+             .why = kAngular,
+             .remedy = steps4096});
+
+        // --- image, map and table sizes ---
+        add({.name = "size_1x1_point",
+             .make = [](const Size&) { return windowRoom(); },
+             .size = {1, 1}});
+        add({.name = "size_3x7_point",
+             .make = [](const Size&) { return windowRoom(); },
+             .size = {3, 7}});
+        add({.name = "size_1000x10_point",
+             .make = [](const Size&) { return windowRoom(); },
+             .minmaxBound = 0.12,
+             .raymarchBound = 0.15,
+             .why = kWide,
+             .remedy =
+                 [](render::RenderSettings& s) {
+                     s.minmax.terms = 0;
+                     s.steps = 4096;
+                 },
+             .size = {1000, 10}});
+        add({.name = "size_3x7_spot",
+             .make = [](const Size&) { return projector(); },
+             .size = {3, 7}});
+        add({.name = "size_1x1_directional",
+             .make = [](const Size&) { return canopy(); },
+             .minmaxBound = 0.05,
+             .raymarchBound = 0.07,
+             .why = kOnePixel,
+             .remedy =
+                 [](render::RenderSettings& s) {
+                     s.minmax.columns = 4095;
+                     s.steps = 4096;
+                 },
+             .size = {1, 1}});
+        add({.name = "npot_map_777_slices_333_point",
+             .make = [](const Size&) { return windowRoom(); },
+             .tune =
+                 [](render::RenderSettings& s) {
+                     s.shadowSize = 777;
+                     s.minmax.slices = 333;
+                     s.minmax.columns = 777;
+                 }});
+        add({.name = "npot_map_333_slices_777_spot",
+             .make = [](const Size&) { return projector(); },
+             .raymarchBound = 0.10,
+             .why = kAngular,
+             .remedy = steps4096,
+             .tune =
+                 [](render::RenderSettings& s) {
+                     s.shadowSize = 333;
+                     s.minmax.slices = 777;
+                     s.minmax.columns = 333;
+                 }});
+        add({.name = "npot_map_777_slices_333_directional",
+             .make = [](const Size&) { return canopy(); },
+             .tune =
+                 [](render::RenderSettings& s) {
+                     s.shadowSize = 777;
+                     s.minmax.slices = 333;
+                     s.minmax.columns = 555;
+                 }});
+
+        // --- scene scale (optical depths kept) ---
+        add({.name = "scale_1e-3_point",
+             .make = [](const Size&) { return scaledBy(windowRoom(), 1e-3); },
+             .unscaled = windowRoom,
+             .scale = 1e-3});
+        add({.name = "scale_1e4_point",
+             .make = [](const Size&) { return scaledBy(windowRoom(), 1e4); },
+             .unscaled = windowRoom,
+             .scale = 1e4});
+        add({.name = "scale_1e4_spot",
+             .make = [](const Size&) { return scaledBy(projector(), 1e4); },
+             .raymarchBound = 0.10,
+             .why = kAngular,
+             .unscaled = projector,
+             .scale = 1e4});
+        add({.name = "scale_1e-3_directional",
+             .make = [](const Size&) { return scaledBy(canopy(), 1e-3); },
+             .unscaled = canopy,
+             .scale = 1e-3});
+        add({.name = "scale_1e4_directional",
+             .make = [](const Size&) { return scaledBy(canopy(), 1e4); },
+             .unscaled = canopy,
+             .scale = 1e4});
+        return l;
+    }();
+    return list;
+}
+
+// gtest prints a failing case by its name, not its bytes.
+void PrintTo(const StabilityCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class Stability : public GpuTest, public ::testing::WithParamInterface<StabilityCase> {};
+
+struct MethodRun {
+    const char* label;
+    render::Method method;
+    fg::PassForm path;
+    double bound;
+    double remedyBound;
+};
+
+TEST_P(Stability, FiniteAccurateAndBounded) {
+    const StabilityCase& c = GetParam();
+    const bool loose = c.minmaxBound > kMinmax || c.raymarchBound > kRaymarch;
+    ASSERT_TRUE(!loose || std::string(c.why).size() > 0) << "a looser bound needs a reason";
+    const scene::Scene scene = c.make(c.size);
+    render::Renderer renderer(context(), scene);
+    const auto settings = [&](render::Method method, render::Aov aov, fg::PassForm path) {
+        render::RenderSettings s = settingsFor(method, c.size.width, c.size.height, aov, path);
+        if (c.tune) {
+            c.tune(s);
+        }
+        return s;
+    };
+    FloatImage reference = FloatImage::make(c.size.width, c.size.height, {"R", "G", "B"});
+    if (!c.finiteOnly) {
+        reference =
+            renderer.render(settings(render::Method::Reference, render::Aov::Scatter, {})).image;
+        ASSERT_EQ(countNonFinite(reference), 0u) << "the CPU reference";
+    }
+    const bool black = std::all_of(reference.data.begin(), reference.data.end(),
+                                   [](float v) { return v == 0.0f; });
+    std::vector<std::pair<std::string, FloatImage>> images{{"reference", reference}};
+
+    FloatImage unscaledReference;
+    if (c.unscaled) {
+        const scene::Scene original = c.unscaled();
+        render::Renderer unscaledRenderer(context(), original);
+        unscaledReference =
+            unscaledRenderer.render(settings(render::Method::Reference, render::Aov::Scatter, {}))
+                .image;
+    }
+
+    const MethodRun runs[] = {
+        {"minmax", render::Method::Minmax, fg::PassForm::Fragment, c.minmaxBound, kMinmax},
+        {"raymarch_fragment", render::Method::Raymarch, fg::PassForm::Fragment, c.raymarchBound,
+         kRaymarch},
+        {"raymarch_compute", render::Method::Raymarch, fg::PassForm::Compute, c.raymarchBound,
+         kRaymarch},
+    };
+    std::string line = fmt::format("CASE {} {}x{}:", c.name, c.size.width, c.size.height);
+    for (const MethodRun& run : runs) {
+        for (const render::Aov aov :
+             {render::Aov::Final, render::Aov::Transmittance, render::Aov::Scatter}) {
+            const render::FrameResult frame = renderer.render(settings(run.method, aov, run.path));
+            EXPECT_EQ(countNonFinite(frame.image), 0u)
+                << run.label << " " << render::toString(aov) << ": NaN or Inf";
+            if (aov == render::Aov::Transmittance) {
+                const auto [lo, hi] =
+                    std::minmax_element(frame.image.data.begin(), frame.image.data.end());
+                EXPECT_GE(*lo, 0.0f) << run.label << " transmittance";
+                EXPECT_LE(*hi, 1.0f) << run.label << " transmittance";
+            }
+            if (aov != render::Aov::Scatter) {
+                continue;
+            }
+            images.emplace_back(run.label, frame.image);
+            if (!c.finiteOnly) {
+                const ImageDiff diff = compareImages(frame.image, reference);
+                if (black) {
+                    EXPECT_EQ(diff.maxAbs, 0.0) << run.label << ": the reference is black";
+                } else {
+                    EXPECT_LT(diff.relativeL1, run.bound) << run.label << " against the reference";
+                }
+                line += fmt::format(" {} {:.3g}", run.label, diff.relativeL1);
+                if (c.unscaled) {
+                    // scaleScene(k) multiplies the radiance by radianceScale(k): undo it.
+                    const double scaledError =
+                        compareImages(scaled(frame.image, 1.0 / radianceScale(scene, c.scale)),
+                                      unscaledReference)
+                            .relativeL1;
+                    EXPECT_LT(scaledError, run.bound) << run.label << " against the unscaled scene";
+                    line += fmt::format(" (unscaled {:.3g})", scaledError);
+                }
+                if (c.remedy && !black && run.bound > run.remedyBound &&
+                    run.path == fg::PassForm::Fragment) {
+                    render::RenderSettings s = settings(run.method, aov, run.path);
+                    c.remedy(s);
+                    const double remedied =
+                        compareImages(renderer.render(s).image, reference).relativeL1;
+                    EXPECT_LT(remedied, run.remedyBound) << run.label << " with the remedy";
+                    line += fmt::format(" (remedy {:.3g})", remedied);
+                }
+            }
+            if (run.method != render::Method::Minmax || !scene.medium) {
+                continue;
+            }
+            // Bound hits: as the case expects, and none unreported.
+            ASSERT_TRUE(frame.minmax.has_value());
+            const render::MinmaxReport& report = *frame.minmax;
+            if (c.boundHitsExpected) {
+                EXPECT_GT(report.boundHits, 0u) << "the case should reach --max-iterations";
+            } else {
+                EXPECT_EQ(report.boundHits, 0u) << "bound hits at the default --max-iterations";
+            }
+            render::RenderSettings unbounded = settings(run.method, aov, run.path);
+            unbounded.minmax.maxIterations = 65536;
+            const render::FrameResult free = renderer.render(unbounded);
+            ASSERT_TRUE(free.minmax.has_value());
+            EXPECT_EQ(free.minmax->boundHits, 0u) << "65536 iterations finish every walk";
+            size_t changedUnreported = 0;
+            for (size_t p = 0; p < report.pixels; ++p) {
+                for (size_t ch = 0; report.status[p] != 2 && ch < 3; ++ch) {
+                    changedUnreported +=
+                        frame.image.data[p * 3 + ch] != free.image.data[p * 3 + ch] ? 1 : 0;
+                }
+            }
+            EXPECT_EQ(changedUnreported, 0u)
+                << "samples that the bound changed but the report calls finished";
+            line += fmt::format(" [terms {} residual {:.2g} hits {} marched {}]", report.terms,
+                                report.residual, report.boundHits, report.marchedPixels);
+        }
+    }
+    std::cout << line << "\n";
+    if (HasFailure()) {
+        const std::filesystem::path out =
+            std::filesystem::path(VOLSHADOW_BINARY_DIR) / "stability-output";
+        std::filesystem::create_directories(out);
+        for (const auto& [label, image] : images) {
+            writeImage(out / fmt::format("{}_{}.exr", c.name, label), image);
+        }
+        std::cout << "images in " << out << "\n";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Stability, ::testing::ValuesIn(cases()), [](const auto& p) {
+    // gtest names allow letters, digits and '_': "g_-0.9" becomes "g_m0p9".
+    std::string name;
+    for (const char ch : std::string(p.param.name)) {
+        name += ch == '-' ? 'm' : ch == '.' ? 'p' : ch;
+    }
+    return name;
+});
+
+}  // namespace
+}  // namespace vs::test::stability
