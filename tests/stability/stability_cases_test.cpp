@@ -69,6 +69,8 @@ struct StabilityCase {
     double scale = 1.0;
     /// No reference to compare with (its integral diverges): only finiteness is checked.
     bool finiteOnly = false;
+    /// The report must show at least this SVD residual (cases limited by the terms).
+    double reportedResidual = 0.0;
 };
 
 scene::Scene windowRoom() {
@@ -190,6 +192,17 @@ const std::vector<StabilityCase>& cases() {
                  aimEpipoleAt(s, 0.0, 0.0, z.aspect());
                  return s;
              }});
+        // --epipole-angle 0: no pixel is left to the march, and the epipole sits exactly on
+        // the centre of pixel (24, 18), where sin(beta) -> 0 in the 1 / (D sin beta) factor.
+        add({.name = "epipole_on_pixel_no_march_point",
+             .make =
+                 [](const Size& z) {
+                     scene::Scene s = windowRoom();
+                     aimEpipoleAt(s, 24.5 / z.width * 2.0 - 1.0, 1.0 - 18.5 / z.height * 2.0,
+                                  z.aspect());
+                     return s;
+                 },
+             .tune = [](render::RenderSettings& s) { s.minmax.epipoleAngle = 0.0; }});
         // On the outermost column of pixel centres, and on the screen's edge (half a pixel
         // outside the centres: the rows switch from the full circle to an arc there).
         add({.name = "epipole_edge_pixel_point", .make = [](const Size& z) {
@@ -291,7 +304,8 @@ const std::vector<StabilityCase>& cases() {
                  [](render::RenderSettings& s) {
                      s.minmax.slices = 256;
                      s.minmax.terms = 16;
-                 }});
+                 },
+             .reportedResidual = 0.1});
         // 1e-3 behind the light (outside the cone), looking along the beam.
         add({.name = "eye_near_spot_outside",
              .make =
@@ -361,7 +375,8 @@ const std::vector<StabilityCase>& cases() {
              .make = [](const Size&) { return withG(windowRoom(), -0.9); },
              .minmaxBound = 0.12,
              .why = kBackward,
-             .remedy = [](render::RenderSettings& s) { s.minmax.terms = 0; }});
+             .remedy = [](render::RenderSettings& s) { s.minmax.terms = 0; },
+             .reportedResidual = 0.05});
         add({.name = "g_0_point", .make = [](const Size&) { return withG(windowRoom(), 0.0); }});
         add({.name = "g_0.5_point", .make = [](const Size&) { return withG(windowRoom(), 0.5); }});
         add({.name = "g_0.9_point", .make = [](const Size&) { return withG(windowRoom(), 0.9); }});
@@ -431,7 +446,8 @@ const std::vector<StabilityCase>& cases() {
                      s.minmax.terms = 0;
                      s.steps = 4096;
                  },
-             .size = {1000, 10}});
+             .size = {1000, 10},
+             .reportedResidual = 0.03});
         add({.name = "size_3x7_spot",
              .make = [](const Size&) { return projector(); },
              .size = {3, 7}});
@@ -625,6 +641,7 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
             }
             EXPECT_EQ(changedUnreported, 0u)
                 << "samples that the bound changed but the report calls finished";
+            EXPECT_GE(report.residual, c.reportedResidual) << "the SVD residual is reported";
             line += fmt::format(" [terms {} residual {:.2g} hits {} marched {}]", report.terms,
                                 report.residual, report.boundHits, report.marchedPixels);
         }

@@ -76,11 +76,11 @@ Changes sweep(const char* name, const std::function<scene::Scene(uint32_t, doubl
 }
 
 // A step's change may exceed the true change by this factor plus kFloor. Measured at 32x24
-// and 128x96: min-max's change is within 1.10 times the true change on every step of every
-// sweep, the 256-step march's within 1.24 (the canopy's shafts alias its steps); a pop (one
-// step whose image jumps) would exceed the true change by the jump. The floor, a third of the
-// smallest true per-step change (1.3%), covers steps that barely move the image.
-// docs/numerics.md, "Continuity".
+// and 128x96: min-max's change is within 1.22 times the true change on every step of every
+// sweep, the 256-step march's within 1.26 (both on the canopy, whose shafts alias the march's
+// steps and the h-columns; elsewhere 1.05 and 1.11); a pop (one step whose image jumps) would
+// exceed the true change by the jump. The floor, a third of the smallest true per-step change
+// (1.3%), covers steps that barely move the image. docs/numerics.md, "Continuity".
 constexpr double kFollow = 1.3;
 constexpr double kFloor = 0.005;
 
