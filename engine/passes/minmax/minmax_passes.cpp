@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "dx9/profile.hpp"
+#include "reference/camera_rays.hpp"
 #include "vk/context.hpp"
 #include "vk/pipeline.hpp"
 
@@ -34,19 +35,12 @@ bool anyPixelMarched(const scene::Scene& scene, const minmax::EpipolarSetup& set
                      const minmax::MinmaxSettings& settings, uint32_t width, uint32_t height) {
     const scene::Camera& camera = scene.camera;
     const glm::dvec3 forward = glm::normalize(camera.forward);
-    const glm::dvec3 right = glm::normalize(glm::cross(forward, camera.up));
-    const glm::dvec3 up = glm::cross(right, forward);
-    const double tanHalf = std::tan(camera.yfov / 2.0);
-    const double aspect = double(width) / double(height);
     const double angle = settings.epipoleAngle * 1.01;
     const double shortRay = settings.minRaySpan * setup.columnMax * 1.01;
     const minmax::EpipolarFrame<double> frame = setup.frame();
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
-            const double nx = (x + 0.5) / width * 2.0 - 1.0;
-            const double ny = 1.0 - (y + 0.5) / height * 2.0;
-            const glm::dvec3 v =
-                glm::normalize(forward + nx * tanHalf * aspect * right + ny * tanHalf * up);
+            const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
             const double far = camera.zfar / std::max(glm::dot(v, forward), 1e-6);
             const minmax::PixelCoordinates<double> p = minmax::pixelCoordinates(frame, v, far);
             if (p.beta < angle || minmax::kPiD - p.beta < angle || p.end < shortRay) {
