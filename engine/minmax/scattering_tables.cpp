@@ -169,6 +169,9 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
         t.singularValues[c] = it->second.singular;
     }
 
+    t.scale = scale;
+    t.sharedKernel = bySigma.size() == 1;
+
     // The number of terms, and the residual it leaves.
     const uint32_t rank = std::min(t.gridBeta, t.gridGamma);
     const auto worst = [&](uint32_t n) {

@@ -41,6 +41,11 @@ struct ScatteringTables {
     /// Relative truncation residual sqrt(sum_{i > N} s_i^2 / sum_i s_i^2) per channel.
     glm::dvec3 residual{0.0};
     double maxResidual = 0.0;
+    /// sigma_s I0 per channel: the factor B carries (`b` below includes it).
+    glm::dvec3 scale{0.0};
+    /// Every channel has the same sigma_t, so one SVD serves all three: Gamma_i is the same in
+    /// R, G and B, and B_i differs between channels only by `scale`.
+    bool sharedKernel = false;
     /// Singular values of each channel's (normalised) grid, largest first.
     std::array<std::vector<double>, 3> singularValues;
     std::vector<float> b;            ///< see the layout above

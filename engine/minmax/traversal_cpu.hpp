@@ -12,10 +12,14 @@
 // beyond x_end. Lit stretches are merged into maximal runs and reported once each, so the
 // caller pays its prefix-sum reads per run, not per node.
 //
-// Walk: at column c on level k (node width 2^k), read node c / 2^k; lit or shadowed: step
-// c += 2^k and climb while c is a multiple of 2^(k+1) and c + 2^(k+1) <= c_end; mixed: go down
-// one level. Before each read, go down while c + 2^k > c_end (a node never reaches past
-// c_end, so the odd-width end nodes' missing children are never read as if real).
+// Walk: at column c on level k (node width 2^k), read node c / 2^k; mixed: go down one level;
+// lit or shadowed: if the node reaches past c_end (it holds c_end, and c_last, which is
+// c_end or c_end - 1 >= c) the rest of the ray, partial column included, is that, and the
+// walk ends; else step c += 2^k and climb while c is a multiple of 2^(k+1) and
+// c + 2^(k+1) <= c_end. A node that reaches past c_end is read rather than split before
+// reading: a ray ending in a uniform stretch then finishes in one read where splitting took
+// one per binary digit of the stretch. Steps land only on c + 2^k <= c_end < columns, so the
+// odd-width end nodes' missing children are never read as if real.
 // Each node read is one iteration; after maxIterations, the rest [c, x_end] is marched in
 // fallbackSteps steps of q = ceil((c_end + 1 - c) / fallbackSteps) columns, each lit iff S at
 // its column min(c + m q + floor(q / 2), c_last) is > beta (exact when q = 1).
@@ -68,18 +72,20 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             level += 1.0f;
             size *= 2.0f;
         }
-        while (level > 0.0f && c + size > cEnd) {
-            level -= 1.0f;
-            size *= 0.5f;
-        }
     };
     climb();
+    bool covered = false;  // a uniform node reached past c_end
     for (uint32_t it = 0; it < maxIterations && c < cEnd; ++it) {
         ++result.iterations;
         const glm::vec2 node = minmaxNode(tree, map, row, static_cast<uint32_t>(level),
                                           static_cast<uint32_t>(c / size));
         if (node.x > beta || node.y <= beta) {
             visit(node.x > beta, c);
+            if (c + size > cEnd) {
+                covered = true;  // the node holds the rest of the ray
+                c = cEnd;
+                break;
+            }
             c += size;
             climb();
         } else {
@@ -106,7 +112,7 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             const float column = std::min(a + std::floor(0.5f * q), cLast);
             visit(readS(column) > beta, a);
         }
-    } else if (xEnd > cEnd) {
+    } else if (!covered && xEnd > cEnd) {
         ++result.iterations;
         visit(readS(cLast) > beta, cEnd);
     }

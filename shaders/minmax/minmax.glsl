@@ -8,12 +8,15 @@ layout(set = 0, binding = 5, std140) uniform Minmax {
     vec4 tables;  // terms, betaStart, betaEnd, betaTableSize
     vec4 march;   // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
     vec4 tree;    // levels, atlasWidth, directional (0/1), textured (0/1)
-    float levelOffset[16];  // x offset of level k (k >= 1) in its atlas
+    vec4 lanes;   // groups (4 terms a texel), sumChannels, kernelChannels, atlasHeight
+    vec4 scale;   // rgb: multiplies the sums (engine/passes/minmax/gpu_tables.hpp)
+    vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
 } mm;
 
 const float kTwoPi = 6.28318530717959;
 const int kMaxTraversal = 65536;  // the fixed loop bound; mm.march.z is below it
-const int kMaxTerms = 16;
+const int kMaxGroups = 4;       // 16 terms, four a texel
+const int kMaxLaneGroups = 12;  // three channels of kMaxGroups
 
 // Exact read of texel (x, y) of a w x h texture: nearest sampling at the texel centre.
 vec4 texel(sampler2D t, float x, float y, vec2 size) {

@@ -1,20 +1,28 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// One log-step (Hillis-Steele) pass of the per-row prefix sums: out(j) = in(j) + in(j - k)
-// for j >= k, with k doubling each pass.
+// One log-step pass of the per-row prefix sums, radix r: out(j) = sum over m < r with
+// j - m k >= 0 of in(j - m k), k = r^s in pass s. After ceil(log_r(columns)) passes each
+// texel holds the sum of itself and everything to its left. Radix 2 is Hillis-Steele; a
+// larger radix trades passes (each one writes the whole table) for reads.
 
 layout(set = 0, binding = 0) uniform sampler2D partial;
 layout(push_constant) uniform Step {
-    vec4 size;  // width, height, k
+    vec4 size;  // width, height, k, r
 } step;
 
 layout(location = 0) out vec4 sum;
 
+const int kMaxRadix = 16;
+
 void main() {
     vec2 at = floor(gl_FragCoord.xy);
-    vec4 value = textureLod(partial, (at + 0.5) / step.size.xy, 0.0);
-    if (at.x >= step.size.z) {
-        value += textureLod(partial, (at - vec2(step.size.z, 0.0) + 0.5) / step.size.xy, 0.0);
+    vec4 value = vec4(0.0);
+    for (int m = 0; m < kMaxRadix; ++m) {
+        float x = at.x - float(m) * step.size.z;
+        if (float(m) >= step.size.w || x < 0.0) {
+            break;
+        }
+        value += textureLod(partial, (vec2(x, at.y) + 0.5) / step.size.xy, 0.0);
     }
     sum = value;
 }

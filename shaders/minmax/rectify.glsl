@@ -1,11 +1,13 @@
 // Rectification (algorithm.md 4): S[alpha_r, column j] = the largest camera angle beta at
 // which the light ray (alpha_r, centre of j) is still lit; with RECTIFY_T also the light
-// factor T = spot falloff * projector colour of that light ray (algorithm.md 8).
+// factor T = spot falloff * projector colour of that light ray (algorithm.md 8). S goes to
+// level 0 of the tree atlas as (min, max) = (S, S); T into the same texels of a texture of the
+// atlas's size (the pass's scissor is the level-0 rectangle).
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "minmax/minmax.glsl"
 
-layout(location = 0) out float rectified;
+layout(location = 0) out vec2 levelZero;
 #if defined(RECTIFY_T)
 layout(location = 1) out vec4 lightFactor;
 #endif
@@ -15,12 +17,19 @@ float biased(float stored) {
     return stored * (1.0 + frame.shadowParams.w) + frame.shadowOrigin.w;
 }
 
-void main() {
-    float j = floor(gl_FragCoord.x);
-    float r = floor(gl_FragCoord.y);
-    float alpha = mm.u1.w + (r + 0.5) / mm.grid.x * mm.u2.w;
-    vec3 w = cos(alpha) * mm.u1.xyz + sin(alpha) * mm.u2.xyz;
-    float g = (j + 0.5) * mm.grid.z;
+// This texel's light ray: w, the unit direction of its slice (row) in the epipolar plane, and
+// g, the centre of its column (gamma, or the offset h of a directional light).
+void texelRay(out vec3 w, out float g) {
+    float alpha = mm.u1.w + (floor(gl_FragCoord.y) + 0.5) / mm.grid.x * mm.u2.w;
+    w = cos(alpha) * mm.u1.xyz + sin(alpha) * mm.u2.xyz;
+    g = (floor(gl_FragCoord.x) + 0.5) * mm.grid.z;
+}
+
+float rectifiedValue() {
+    float rectified = 0.0;
+    vec3 w;
+    float g;
+    texelRay(w, g);
 #if defined(RECTIFY_DIRECTIONAL) && defined(SHADOW_NONE)
     rectified = kPi;
 #elif defined(RECTIFY_DIRECTIONAL)
@@ -63,8 +72,18 @@ void main() {
         float t = biased(stored);
         rectified = atan(t * sin(g), mm.l.w - t * cos(g));
     }
-#if defined(RECTIFY_T)
-    lightFactor = vec4(spotFalloff(dir) * projectorColour(dir), 0.0);
 #endif
+    return rectified;
+}
+
+void main() {
+    float s = rectifiedValue();
+    levelZero = vec2(s, s);
+#if defined(RECTIFY_T)
+    vec3 w;
+    float g;
+    texelRay(w, g);
+    vec3 dir = -mm.l.xyz * cos(g) + w * sin(g);
+    lightFactor = vec4(spotFalloff(dir) * projectorColour(dir), 0.0);
 #endif
 }

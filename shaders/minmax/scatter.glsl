@@ -3,18 +3,19 @@
 // line, is engine/minmax/traversal_cpu.hpp and minmax_emulator.cpp. Output alpha: 1 for a
 // traversed pixel, 2 when the walk hit its bound and was finished by a march, 0 for a pixel
 // left to the epipole pass.
+#extension GL_EXT_control_flow_attributes : require
 #include "common/frame.glsl"
 #define SHADOW_NONE 1
 #include "common/lighting.glsl"
 #include "minmax/minmax.glsl"
 
 layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
-layout(set = 0, binding = 4) uniform sampler2D rectifiedMap;  // S: columns x slices
-layout(set = 0, binding = 6) uniform sampler2D atlasOdd;      // levels 1, 3, 5, ...
-layout(set = 0, binding = 7) uniform sampler2D atlasEven;     // levels 2, 4, ...
+layout(set = 0, binding = 4) uniform sampler2D tree;  // S and every level (tree_atlas.hpp)
 #if !defined(SCATTER_DIRECTIONAL)
-layout(set = 0, binding = 8) uniform sampler2D bTable;  // betaTableSize x terms
-layout(set = 0, binding = 9) uniform sampler2D pTable;  // (columns+1) x terms, or x slices*terms
+// Four terms a texel (engine/passes/minmax/gpu_tables.hpp): lane group (c, g) is row
+// c * groups + g of B and of P; the per-row P of a spot light repeat that per slice.
+layout(set = 0, binding = 8) uniform sampler2D bTable;  // betaTableSize x kernel lane groups
+layout(set = 0, binding = 9) uniform sampler2D pTable;  // (columns+1) x lane groups (x slices)
 #endif
 
 layout(location = 0) out vec4 scatter;
@@ -22,32 +23,27 @@ layout(location = 0) out vec4 scatter;
 float gRow;
 float gSinBeta;
 float gBeta;
-vec3 gB[kMaxTerms];
+vec4 gB[kMaxLaneGroups];
 vec3 gSum;
 
-float readS(float column) { return texel(rectifiedMap, column, gRow, mm.grid.yx).r; }
-
-vec2 readNode(float level, float index) {
-    if (level < 0.5) {
-        float s = readS(index);
-        return vec2(s, s);
-    }
-    vec2 size = vec2(mm.tree.y, mm.grid.x);
-    float x = mm.levelOffset[int(level)] + index;
-    return mod(level, 2.0) > 0.5 ? texel(atlasOdd, x, gRow, size).rg
-                                 : texel(atlasEven, x, gRow, size).rg;
+// Node `index` of the level whose nodes span `size` = 2^level columns.
+vec2 readNode(float size, float index) {
+    vec2 origin = size > 1.5 ? vec2(mm.treeLayout.x - mm.treeLayout.y / size, mm.treeLayout.z)
+                             : vec2(0.0);
+    return texel(tree, origin.x + index, origin.y + gRow, vec2(mm.tree.y, mm.lanes.w)).rg;
 }
 
+float readS(float column) { return readNode(1.0, column).r; }
+
 #if !defined(SCATTER_DIRECTIONAL)
-// P_i at continuous column coordinate x (edges at integers, linear between).
-vec3 prefix(int i, float x) {
+// P of table row y at continuous column coordinate x (edges at integers, linear between).
+vec4 prefix(float y, float x) {
     float width = mm.grid.y + 1.0;
-    float y = mm.tree.w > 0.5 ? float(i) * mm.grid.x + gRow : float(i);
-    float height = mm.tree.w > 0.5 ? mm.tables.x * mm.grid.x : mm.tables.x;
+    float rows = mm.lanes.y * mm.lanes.x * (mm.tree.w > 0.5 ? mm.grid.x : 1.0);
     float i0 = min(floor(x), width - 2.0);
     float f = x - i0;
-    return mix(texel(pTable, i0, y, vec2(width, height)).rgb,
-               texel(pTable, i0 + 1.0, y, vec2(width, height)).rgb, f);
+    return mix(texel(pTable, i0, y, vec2(width, rows)), texel(pTable, i0 + 1.0, y, vec2(width, rows)),
+               f);
 }
 #endif
 
@@ -59,34 +55,122 @@ float expm1f(float x) {
     return exp(x) - 1.0;
 }
 
-void addRun(float a, float b) {
+// A lit run [a, b] is added as + P(b) - P(a), edge by edge, into one accumulator per lane
+// group; B multiplies them once at the end. Every edge the walk meets is a column edge
+// (an integer), where P is one exact texel: one read per lane group, and a single place in the
+// loop that reads, so that pixels of one SIMD group crossing edges in different iterations
+// do not each pay for every other's reads. Only the ray's end, x_end, needs P between edges.
+// (Directional lights integrate each run in closed form instead: no tables.)
+bool gOpen;  // a lit run is open
 #if defined(SCATTER_DIRECTIONAL)
+float gRunStart;
+
+void addRun(float a, float b) {
     float sa = a * mm.grid.z / gSinBeta;
     float sb = b * mm.grid.z / gSinBeta;
     for (int c = 0; c < 3; ++c) {
         float st = frame.sigmaT[c];
         gSum[c] += st > 0.0 ? exp(-st * sa) * -expm1f(-st * (sb - sa)) / st : sb - sa;
     }
-#else
-    int terms = int(mm.tables.x);
-    for (int i = 0; i < kMaxTerms; ++i) {
-        if (i >= terms) {
-            break;
-        }
-        gSum += gB[i] * (prefix(i, b) - prefix(i, a));
-    }
-#endif
 }
 
-float gRunStart;
-void visit(bool lit, float a) {
-    if (lit) {
-        if (gRunStart < 0.0) {
-            gRunStart = a;
+// The run opens (sign -1) or closes (sign +1) at column edge x.
+void addEdge(float x, float sign) {
+    if (sign < 0.0) {
+        gRunStart = x;
+    } else {
+        addRun(gRunStart, x);
+    }
+}
+
+void closeAtEnd(float xEnd) { addRun(gRunStart, xEnd); }
+#else
+vec4 gAcc[kMaxLaneGroups];
+
+float laneRow(int c, int g) {
+    float lane = float(c) * mm.lanes.x + float(g);
+    return mm.tree.w > 0.5 ? lane * mm.grid.x + gRow : lane;
+}
+
+// Constant trip counts, unrolled: every array index is then a constant, which keeps the
+// arrays in registers (a dynamic index makes lavapipe gather from memory, per lane).
+void addEdge(float x, float sign) {
+    vec2 size = vec2(mm.grid.y + 1.0, mm.lanes.y * mm.lanes.x * (mm.tree.w > 0.5 ? mm.grid.x : 1.0));
+    [[unroll]] for (int c = 0; c < 3; ++c) {
+        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+                gAcc[c * kMaxGroups + g] += sign * texel(pTable, x, laneRow(c, g), size);
+            }
         }
-    } else if (gRunStart >= 0.0) {
-        addRun(gRunStart, a);
-        gRunStart = -1.0;
+    }
+}
+
+void closeAtEnd(float xEnd) {
+    [[unroll]] for (int c = 0; c < 3; ++c) {
+        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+                gAcc[c * kMaxGroups + g] += prefix(laneRow(c, g), xEnd);
+            }
+        }
+    }
+}
+
+// gSum[c] = sum over lane groups of B . accumulated P.
+void sumLanes() {
+    bool kernelPerChannel = mm.lanes.z > 1.5;
+    [[unroll]] for (int c = 0; c < 3; ++c) {
+        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+                vec4 b = kernelPerChannel ? gB[c * kMaxGroups + g] : gB[g];
+                gSum[c] += dot(b, gAcc[c * kMaxGroups + g]);
+            }
+        }
+    }
+}
+#endif
+
+// A stretch from column edge a on, lit or not: the edge where a run opens or closes, or -1.
+float edgeOf(bool lit, float a) {
+    if (lit == gOpen) {
+        return -1.0;
+    }
+    gOpen = lit;
+    return a;
+}
+
+// The first eight edges of a ray wait in registers and are read after the walk, all pixels
+// of a SIMD group together; reading each at once cost a round of reads in every iteration in
+// which any one pixel of the group met an edge. Edges alternate open (-) and close (+), the
+// first one opening. Later edges are read at once.
+const float kEdgeSlots = 8.0;
+vec4 gEdgesLow;
+vec4 gEdgesHigh;
+float gEdges;
+
+void meetEdge(float x) {
+#if defined(SCATTER_DIRECTIONAL)
+    // No table reads to gather: integrate each run as it closes.
+    addEdge(x, gOpen ? -1.0 : 1.0);
+    return;
+#endif
+    if (gEdges < kEdgeSlots) {
+        gEdgesLow = mix(gEdgesLow, vec4(x), equal(vec4(gEdges), vec4(0.0, 1.0, 2.0, 3.0)));
+        gEdgesHigh = mix(gEdgesHigh, vec4(x), equal(vec4(gEdges), vec4(4.0, 5.0, 6.0, 7.0)));
+    } else {
+        addEdge(x, gOpen ? -1.0 : 1.0);
+    }
+    gEdges += 1.0;
+}
+
+void readWaitingEdges() {
+    for (int k = 0; k < int(kEdgeSlots); ++k) {
+        if (float(k) >= gEdges) {
+            break;
+        }
+        vec4 low = vec4(equal(vec4(float(k)), vec4(0.0, 1.0, 2.0, 3.0)));
+        vec4 high = vec4(equal(vec4(float(k)), vec4(4.0, 5.0, 6.0, 7.0)));
+        float x = dot(gEdgesLow, low) + dot(gEdgesHigh, high);
+        addEdge(x, mod(float(k), 2.0) < 0.5 ? -1.0 : 1.0);
     }
 }
 
@@ -102,13 +186,6 @@ void climb() {
         }
         gLevel += 1.0;
         gSize *= 2.0;
-    }
-    for (int k = 0; k < 16; ++k) {
-        if (!(gLevel > 0.0 && gC + gSize > gEnd)) {
-            break;
-        }
-        gLevel -= 1.0;
-        gSize *= 0.5;
     }
 }
 
@@ -134,35 +211,55 @@ void main() {
                (bSize - 1.0);
     float b0 = min(floor(bc), bSize - 2.0);
     float bf = bc - b0;
-    int terms = int(mm.tables.x);
-    for (int i = 0; i < kMaxTerms; ++i) {
-        if (i >= terms) {
-            break;
+    vec2 bSizes = vec2(bSize, mm.lanes.z * mm.lanes.x);
+    [[unroll]] for (int c = 0; c < 3; ++c) {
+        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+            if (float(c) < mm.lanes.z && float(g) < mm.lanes.x) {
+                float row = float(c) * mm.lanes.x + float(g);
+                gB[c * kMaxGroups + g] =
+                    mix(texel(bTable, b0, row, bSizes), texel(bTable, b0 + 1.0, row, bSizes), bf);
+            }
         }
-        vec2 size = vec2(bSize, mm.tables.x);
-        gB[i] = mix(texel(bTable, b0, float(i), size).rgb, texel(bTable, b0 + 1.0, float(i), size).rgb, bf);
     }
 #endif
 
     gSum = vec3(0.0);
-    gRunStart = -1.0;
+    gOpen = false;
+    gEdges = 0.0;
+    gEdgesLow = vec4(0.0);
+    gEdgesHigh = vec4(0.0);
+#if !defined(SCATTER_DIRECTIONAL)
+    [[unroll]] for (int q = 0; q < kMaxLaneGroups; ++q) {
+        gAcc[q] = vec4(0.0);
+    }
+#endif
     gC = 0.0;
     gLevel = 0.0;
     gSize = 1.0;
     climb();
+    bool covered = false;
     int maxIterations = int(mm.march.z);
     for (int it = 0; it < kMaxTraversal; ++it) {
         if (it >= maxIterations || !(gC < gEnd)) {
             break;
         }
-        vec2 node = readNode(gLevel, floor(gC / gSize));
+        vec2 node = readNode(gSize, floor(gC / gSize));
+        float edge = -1.0;
         if (node.x > gBeta || node.y <= gBeta) {
-            visit(node.x > gBeta, gC);
-            gC += gSize;
-            climb();
+            edge = edgeOf(node.x > gBeta, gC);
+            if (gC + gSize > gEnd) {
+                covered = true;  // the node holds the rest of the ray (traversal_cpu.hpp)
+                gC = gEnd;
+            } else {
+                gC += gSize;
+                climb();
+            }
         } else {
             gLevel -= 1.0;
             gSize *= 0.5;
+        }
+        if (edge >= 0.0) {
+            meetEdge(edge);
         }
     }
     // The last column whose centre is not beyond the ray's end: a ray ending on a lit surface
@@ -179,18 +276,27 @@ void main() {
             if (float(m) >= steps || !(a < xEnd)) {
                 break;
             }
-            visit(readS(min(a + floor(0.5 * q), cLast)) > gBeta, a);
+            float edge = edgeOf(readS(min(a + floor(0.5 * q), cLast)) > gBeta, a);
+            if (edge >= 0.0) {
+                meetEdge(edge);
+            }
         }
-    } else if (xEnd > gEnd) {
-        visit(readS(cLast) > gBeta, gEnd);
+    } else if (!covered && xEnd > gEnd) {
+        float edge = edgeOf(readS(cLast) > gBeta, gEnd);
+        if (edge >= 0.0) {
+            meetEdge(edge);
+        }
     }
-    if (gRunStart >= 0.0) {
-        addRun(gRunStart, xEnd);
+    readWaitingEdges();
+    if (gOpen) {
+        closeAtEnd(xEnd);
     }
 #if defined(SCATTER_DIRECTIONAL)
     vec3 radiance = frame.sigmaS.rgb * henyeyGreenstein(cosBeta, frame.sigmaS.w) * frame.lightIntensity.rgb * gSum;
 #else
-    vec3 radiance = gSum / (mm.l.w * gSinBeta);
+    sumLanes();
+    vec3 sums = mm.lanes.y > 1.5 ? gSum : gSum.xxx;
+    vec3 radiance = mm.scale.rgb * sums / (mm.l.w * gSinBeta);
 #endif
     scatter = vec4(radiance, status);
 }

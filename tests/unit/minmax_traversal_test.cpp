@@ -173,7 +173,7 @@ TEST(MinmaxTraversal, BoundHitMarchFinishesTheRay) {
     EXPECT_GT(hits, 0);
 }
 
-TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostLogW) {
+TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostTwoReads) {
     std::mt19937 rng(1);
     const uint32_t width = 1000;
     const RectifiedMap m = syntheticMap(width, 2, rng);  // row 0 all 3.1, row 1 all 0
@@ -181,9 +181,9 @@ TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostLogW) {
     vs::minmax::TraversalResult result;
     EXPECT_EQ(traverse(tree, m, 0, 1.0f, 999.5f, 512, 64, &result),
               (std::vector<LitRun>{{0.0f, 999.5f}}));
-    EXPECT_LE(result.iterations, 2 * 10 + 1u);
+    EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
     EXPECT_TRUE(traverse(tree, m, 1, 1.0f, 999.5f, 512, 64, &result).empty());
-    EXPECT_LE(result.iterations, 2 * 10 + 1u);
+    EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
     EXPECT_TRUE(traverse(tree, m, 0, 1.0f, 0.0f, 512, 64, &result).empty());
     EXPECT_EQ(result.iterations, 0u);
 }

@@ -42,7 +42,7 @@ double relativeError(const FloatImage& image, const FloatImage& reference) {
 }  // namespace
 
 bool isScatterPass(const std::string& name) {
-    return name == "rectify" || name.starts_with("minmax level ") ||
+    return name == "rectify" || name.starts_with("minmax level ") || name == "minmax merge" ||
            name.starts_with("prefix init") || name.starts_with("prefix step ") ||
            name == "minmax scatter" || name == "epipole march" || name == "raymarch";
 }

@@ -74,8 +74,8 @@ const char* rectifyShader(const scene::Scene& scene) {
     return "";
 }
 
-void setScissor(VkCommandBuffer cmd, uint32_t x, uint32_t width, uint32_t height) {
-    const VkRect2D scissor{{int32_t(x), 0}, {width, height}};
+void setScissor(VkCommandBuffer cmd, glm::uvec2 origin, uint32_t width, uint32_t height) {
+    const VkRect2D scissor{{int32_t(origin.x), int32_t(origin.y)}, {width, height}};
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
@@ -92,25 +92,20 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     if (!setup.directional) {
         state->tables = minmax::makeScatteringTables(scene, setup, settings);
     }
-    const uint32_t terms = state->tables ? state->tables->terms : 0;
-    if (state->textured && setup.slices * terms > dx9::kMaxImageSide) {
+    if (state->tables) {
+        state->gpuTables = packTables(*state->tables, scene.light.texture.has_value());
+    }
+    const uint32_t laneGroups =
+        state->gpuTables ? state->gpuTables->sumChannels * state->gpuTables->groups : 0;
+    if (state->textured && setup.slices * laneGroups > dx9::kMaxImageSide) {
         fail(
-            "--slices {} with {} SVD terms: a spot light's per-row tables are slices x terms = "
-            "{} texels high, above the {} a DX9-class texture allows; lower --slices or --terms",
-            setup.slices, terms, setup.slices * terms, dx9::kMaxImageSide);
+            "--slices {} with {} SVD terms: a spot light's per-row tables are slices x {} lane "
+            "groups (four terms each, per colour channel when they differ) = {} texels high, "
+            "above the {} a DX9-class texture allows; lower --slices or --terms",
+            setup.slices, state->tables->terms, laneGroups, setup.slices * laneGroups,
+            dx9::kMaxImageSide);
     }
-
-    // Level widths and the atlas layout (engine/minmax/minmax_tree_cpu.hpp).
-    state->levelWidth = {setup.columns};
-    state->levelOffset = {0};
-    uint32_t offset = 0;
-    while (state->levelWidth.back() > 1) {
-        const uint32_t w = (state->levelWidth.back() + 1) / 2;
-        state->levelOffset.push_back(offset);
-        state->levelWidth.push_back(w);
-        offset += w;
-    }
-    state->atlasWidth = std::max(1u, offset);
+    state->atlas = layoutTreeAtlas(setup.columns, setup.slices);
     state->epipolePass = anyPixelMarched(scene, setup, settings, width, height);
 
     const minmax::EpipolarFrame<float> f = setup.frameFloat();
@@ -127,22 +122,30 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     u.march = glm::vec4(float(settings.epipoleAngle),
                         state->epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f,
                         float(settings.maxIterations), float(settings.fallbackSteps));
-    u.tree = glm::vec4(float(state->levelWidth.size()), float(state->atlasWidth),
+    const TreeAtlas& atlas = state->atlas;
+    u.tree = glm::vec4(float(atlas.width.size()), float(atlas.atlasWidth),
                        setup.directional ? 1.0f : 0.0f, state->textured ? 1.0f : 0.0f);
-    for (size_t k = 0; k < state->levelOffset.size() && k < 16; ++k) {
-        u.levelOffset[k].value = float(state->levelOffset[k]);
+    u.lanes = glm::vec4(0.0f, 1.0f, 1.0f, float(atlas.atlasHeight));
+    u.scale = glm::vec4(1.0f);
+    if (state->gpuTables) {
+        const GpuTables& g = *state->gpuTables;
+        u.lanes = glm::vec4(float(g.groups), float(g.sumChannels), float(g.kernelChannels),
+                            float(atlas.atlasHeight));
+        u.scale = glm::vec4(g.scale, 0.0f);
     }
+    u.treeLayout = glm::vec4(atlas.formula, 0.0f);
     state->uniformBuffer = std::make_unique<vk::Buffer>(context, sizeof(MinmaxUniforms),
                                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     std::memcpy(state->uniformBuffer->mapped(), &u, sizeof(u));
 
-    if (state->tables) {
-        const minmax::ScatteringTables& t = *state->tables;
-        state->bTable = uploadTable(context, t.betaTableSize, t.terms, t.b);
+    if (state->gpuTables) {
+        const GpuTables& g = *state->gpuTables;
+        const uint32_t rows = g.kernelChannels * g.groups;
+        state->bTable = uploadTable(context, g.betaTableSize, rows, g.b);
         if (state->textured) {
-            state->gammaColumn = uploadTable(context, t.columns, t.terms, t.gammaColumn);
+            state->gammaColumn = uploadTable(context, g.columns, rows, g.gammaColumn);
         } else {
-            state->pTable = uploadTable(context, t.columns + 1, t.terms, t.p);
+            state->pTable = uploadTable(context, g.columns + 1, rows, g.p);
         }
     }
     return state;
@@ -164,16 +167,19 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         return graph.importImage(name, image.physical(), sampled, sampled);
     };
 
-    // Rectification: S (and T for spot lights).
-    fg::ImageHandle s;
+    // Rectification: S as level 0 of the tree atlas (and T for spot lights, same layout).
+    const TreeAtlas& atlas = state.atlas;
+    const fg::ImageDesc atlasDesc{
+        .width = atlas.atlasWidth, .height = atlas.atlasHeight, .format = VK_FORMAT_R32G32_SFLOAT};
+    // tree[0] ends up holding S and every level; tree[1] holds the odd levels on their way.
+    fg::ImageHandle tree[2];
     fg::ImageHandle t;
     graph.addPass("rectify", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        s = b.writeColor(
-            b.create("rectified-S",
-                     {.width = columns, .height = slices, .format = VK_FORMAT_R32_SFLOAT}),
-            0);
+        tree[0] = b.writeColor(b.create("minmax-tree", atlasDesc), 0);
         if (state.textured) {
-            t = b.writeColor(b.create("rectified-T", {.width = columns, .height = slices}), 1);
+            t = b.writeColor(
+                b.create("rectified-T", {.width = atlas.atlasWidth, .height = atlas.atlasHeight}),
+                1);
         }
         if (inputs.shadowMap.valid()) {
             b.read(inputs.shadowMap, sampled);
@@ -181,8 +187,9 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         const std::string shader = rectifyShader(scene);
         const bool textured = state.textured;
         const fg::ImageHandle shadowMap = inputs.shadowMap;
-        return [&resources, pushUniforms, shader, textured, shadowMap](fg::PassContext& ctx) {
-            std::vector<VkFormat> formats{VK_FORMAT_R32_SFLOAT};
+        return [&resources, pushUniforms, shader, textured, shadowMap, columns,
+                slices](fg::PassContext& ctx) {
+            std::vector<VkFormat> formats{VK_FORMAT_R32G32_SFLOAT};
             if (textured) {
                 formats.push_back(VK_FORMAT_R32G32B32A32_SFLOAT);
             }
@@ -201,40 +208,36 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             if (resources.gpuScene.scene().light.texture) {
                 writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
             }
-            pipeline.bind(ctx.commandBuffer());
-            pipeline.push(ctx.commandBuffer(), writes);
-            vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            pipeline.bind(cmd);
+            pipeline.push(cmd, writes);
+            setScissor(cmd, {0, 0}, columns, slices);  // level 0's rectangle
+            vkCmdDraw(cmd, 3, 1, 0, 0);
         };
     });
 
-    // The min-max tree: level k into atlas (k odd: "odd", k even: "even").
-    fg::ImageHandle atlas[2];
-    const size_t levels = state.levelWidth.size();
+    // The min-max tree: level k into tree[k % 2], reading level k - 1 from the other one.
+    const size_t levels = atlas.width.size();
     for (size_t k = 1; k < levels; ++k) {
         const size_t parity = k % 2;
         graph.addPass(
             fmt::format("minmax level {}", k), fg::PassForm::Fragment,
             [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-                const fg::ImageHandle source = k == 1 ? s : atlas[1 - parity];
+                const fg::ImageHandle source = tree[1 - parity];
                 b.read(source, sampled);
-                const bool first = !atlas[parity].valid();
+                const bool first = !tree[parity].valid();
                 if (first) {
-                    atlas[parity] =
-                        b.create(parity == 1 ? "minmax-odd-levels" : "minmax-even-levels",
-                                 {.width = state.atlasWidth,
-                                  .height = slices,
-                                  .format = VK_FORMAT_R32G32_SFLOAT});
+                    tree[parity] = b.create("minmax-odd-levels", atlasDesc);
                 }
-                atlas[parity] =
-                    b.writeColor(atlas[parity], 0, first ? fg::LoadOp::Clear : fg::LoadOp::Load);
-                const float sourceWidth = k == 1 ? float(columns) : float(state.atlasWidth);
-                const glm::vec4 sourceInfo(float(state.levelOffset[k - 1]),
-                                           float(state.levelWidth[k - 1]), sourceWidth,
-                                           k == 1 ? 1.0f : 0.0f);
-                const glm::vec4 targetInfo(float(state.levelOffset[k]), float(slices), 0.0f, 0.0f);
-                const uint32_t x = state.levelOffset[k];
-                const uint32_t width = state.levelWidth[k];
-                return [&resources, source, sourceInfo, targetInfo, x, width,
+                tree[parity] =
+                    b.writeColor(tree[parity], 0, first ? fg::LoadOp::Clear : fg::LoadOp::Load);
+                const glm::vec4 sourceInfo(glm::vec2(atlas.origin[k - 1]),
+                                           float(atlas.width[k - 1]), 0.0f);
+                const glm::vec4 targetInfo(glm::vec2(atlas.origin[k]), float(atlas.atlasWidth),
+                                           float(atlas.atlasHeight));
+                const glm::uvec2 origin = atlas.origin[k];
+                const uint32_t width = atlas.width[k];
+                return [&resources, source, sourceInfo, targetInfo, origin, width,
                         slices](fg::PassContext& ctx) {
                     const vk::Pipeline& pipeline = resources.pipelines.graphics(
                         {.fragmentShader = "minmax/minmax_level.frag",
@@ -248,8 +251,34 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     pipeline.push(cmd, writes);
                     const glm::vec4 params[2] = {sourceInfo, targetInfo};
                     pipeline.pushConstants(cmd, params, sizeof(params));
-                    setScissor(cmd, x, width, slices);  // only this level's range of the atlas
+                    setScissor(cmd, origin, width, slices);  // only this level's rectangle
                     vkCmdDraw(cmd, 3, 1, 0, 0);
+                };
+            });
+    }
+    if (levels > 1) {
+        graph.addPass(
+            "minmax merge", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+                const fg::ImageHandle odd = tree[1];
+                b.read(odd, sampled);
+                tree[0] = b.writeColor(tree[0], 0, fg::LoadOp::Load);
+                const glm::vec4 size(float(atlas.atlasWidth), float(atlas.atlasHeight), 0.0f, 0.0f);
+                return [&resources, atlas, odd, size, slices](fg::PassContext& ctx) {
+                    const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                        {.fragmentShader = "minmax/minmax_merge.frag",
+                         .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
+                         .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
+                         .pushConstantBytes = sizeof(glm::vec4)});
+                    vk::DescriptorWrites writes;
+                    writes.sampled(0, ctx.image(odd).view, resources.nearest);
+                    VkCommandBuffer cmd = ctx.commandBuffer();
+                    pipeline.bind(cmd);
+                    pipeline.push(cmd, writes);
+                    pipeline.pushConstants(cmd, size);
+                    for (size_t k = 1; k < atlas.width.size(); k += 2) {  // each odd level
+                        setScissor(cmd, atlas.origin[k], atlas.width[k], slices);
+                        vkCmdDraw(cmd, 3, 1, 0, 0);
+                    }
                 };
             });
     }
@@ -262,8 +291,8 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         prefix = state.textured ? fg::ImageHandle{} : importTable("svd-P", *state.pTable);
     }
     if (state.textured) {
-        const uint32_t terms = state.tables->terms;
-        const fg::ImageDesc desc{.width = columns + 1, .height = slices * terms};
+        const GpuTables& g = *state.gpuTables;
+        const fg::ImageDesc desc{.width = columns + 1, .height = slices * g.sumChannels * g.groups};
         const fg::ImageHandle gammaColumn = importTable("svd-Gamma-per-column", *state.gammaColumn);
         graph.addPass(
             "prefix init", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
@@ -289,8 +318,9 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
                 };
             });
+        // Texel 0 is 0, so `columns` texels to the left of texel `columns` is everything.
         uint32_t step = 0;
-        for (uint32_t offset = 1; offset < columns + 1; offset *= 2, ++step) {
+        for (uint32_t reach = 1; reach < columns; reach *= kPrefixRadix, ++step) {
             graph.addPass(fmt::format("prefix step {}", step), fg::PassForm::Fragment,
                           [&](fg::PassBuilder& b) -> fg::ExecuteFn {
                               const fg::ImageHandle source = prefix;
@@ -298,7 +328,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                               prefix = b.writeColor(
                                   b.create(fmt::format("prefix-{}", step + 1), desc), 0);
                               const glm::vec4 size(float(desc.width), float(desc.height),
-                                                   float(offset), 0.0f);
+                                                   float(reach), float(kPrefixRadix));
                               return [&resources, source, size](fg::PassContext& ctx) {
                                   const vk::Pipeline& pipeline = resources.pipelines.graphics(
                                       {.fragmentShader = "minmax/prefix_step.frag",
@@ -326,12 +356,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     ? target
                     : b.create("scatter", {.width = inputs.width, .height = inputs.height});
             b.read(inputs.surfaceDistance, sampled);
-            b.read(s, sampled);
-            for (const fg::ImageHandle& level : atlas) {
-                if (level.valid()) {
-                    b.read(level, sampled);
-                }
-            }
+            b.read(tree[0], sampled);
             if (bTable.valid()) {
                 b.read(bTable, sampled);
                 b.read(prefix, sampled);
@@ -339,17 +364,15 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             scatter = b.writeColor(image, 0, fg::LoadOp::Clear);
             const bool directional = state.setup.directional;
             const fg::ImageHandle distance = inputs.surfaceDistance;
-            const fg::ImageHandle sHandle = s;
-            const fg::ImageHandle odd = atlas[1].valid() ? atlas[1] : s;
-            const fg::ImageHandle even = atlas[0].valid() ? atlas[0] : s;
+            const fg::ImageHandle treeHandle = tree[0];
             const fg::ImageHandle bHandle = bTable;
             const fg::ImageHandle pHandle = prefix;
-            return [&resources, pushUniforms, directional, distance, sHandle, odd, even, bHandle,
+            return [&resources, pushUniforms, directional, distance, treeHandle, bHandle,
                     pHandle](fg::PassContext& ctx) {
                 std::vector<vk::Binding> bindings{
                     {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
                     {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}};
-                for (uint32_t binding : {3u, 4u, 6u, 7u, 8u, 9u}) {
+                for (uint32_t binding : {3u, 4u, 8u, 9u}) {
                     bindings.push_back(
                         {binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment});
                 }
@@ -361,9 +384,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                 vk::DescriptorWrites writes;
                 pushUniforms(writes);
                 writes.sampled(3, ctx.image(distance).view, resources.nearest);
-                writes.sampled(4, ctx.image(sHandle).view, resources.nearest);
-                writes.sampled(6, ctx.image(odd).view, resources.nearest);
-                writes.sampled(7, ctx.image(even).view, resources.nearest);
+                writes.sampled(4, ctx.image(treeHandle).view, resources.nearest);
                 if (bHandle.valid()) {
                     writes.sampled(8, ctx.image(bHandle).view, resources.nearest);
                     writes.sampled(9, ctx.image(pHandle).view, resources.nearest);

@@ -2,7 +2,8 @@
 // The 1D min-max mipmap method as frame-graph passes, fragment form only (the DX9 profile):
 //   rectify            S[alpha, column] (and the light factor T for spot lights)
 //   minmax level k     one level of the per-row min-max tree, k = 1 .. levels-1
-//   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log2 steps
+//   minmax merge       the odd levels into the texture of the even ones: one tree texture
+//   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log-step passes
 //   minmax scatter     per pixel: stackless traversal, lit runs from the tables
 //   epipole march      ray marching of the pixels near the epipole (only when some exist)
 // The CPU part of a frame (epipolar setup, SVD tables) is engine/minmax; each pass mirrors
@@ -15,7 +16,9 @@
 #include "minmax/epipolar_setup.hpp"
 #include "minmax/minmax_settings.hpp"
 #include "minmax/scattering_tables.hpp"
+#include "passes/minmax/gpu_tables.hpp"
 #include "passes/minmax/minmax_uniforms.hpp"
+#include "passes/minmax/tree_atlas.hpp"
 #include "passes/pass_resources.hpp"
 #include "vk/buffer.hpp"
 #include "vk/image.hpp"
@@ -27,11 +30,10 @@ struct MinmaxFrameState {
     minmax::EpipolarSetup setup;
     std::optional<minmax::ScatteringTables> tables;  ///< point and spot lights
     MinmaxUniforms uniforms{};
-    bool textured = false;              ///< spot light: per-row prefix sums of Gamma_i T
-    bool epipolePass = false;           ///< some pixel is ray-marched instead of traversed
-    std::vector<uint32_t> levelWidth;   ///< per level (0 = S itself)
-    std::vector<uint32_t> levelOffset;  ///< per level, x offset in its atlas
-    uint32_t atlasWidth = 1;
+    bool textured = false;               ///< spot light: per-row prefix sums of Gamma_i T
+    bool epipolePass = false;            ///< some pixel is ray-marched instead of traversed
+    TreeAtlas atlas;                     ///< where S and each tree level sit
+    std::optional<GpuTables> gpuTables;  ///< the tables as uploaded (four terms a texel)
     std::unique_ptr<vk::Buffer> uniformBuffer;
     std::unique_ptr<vk::Image> bTable, pTable, gammaColumn;
 };
@@ -48,6 +50,10 @@ struct MinmaxInputs {
     fg::ImageHandle surfaceDistance;
     fg::ImageHandle shadowMap;  ///< invalid without geometry
 };
+
+/// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach
+/// by it (2 is Hillis-Steele). 1024 columns take 4 passes at 8 instead of 10 at 2.
+inline constexpr uint32_t kPrefixRadix = 8;
 
 /// Adds the passes; returns the in-scattered radiance (RGBA32F; alpha 1 traversed, 2 the
 /// traversal hit its bound, 0 ray-marched near the epipole).

@@ -13,11 +13,10 @@ struct MinmaxUniforms {
     glm::vec4 tables;  // terms, betaStart, betaEnd, betaTableSize
     glm::vec4 march;  // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
     glm::vec4 tree;   // levels, atlasWidth, directional, textured
-    struct Padded {
-        float value;
-        float pad[3];
-    } levelOffset[16];  // std140 gives each array element a 16-byte stride
+    glm::vec4 lanes;  // groups, sumChannels, kernelChannels, atlasHeight (gpu_tables.hpp)
+    glm::vec4 scale;  // rgb: multiplies the sums (sigma_s I0 for a shared kernel, else 1)
+    glm::vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
 };
-static_assert(sizeof(MinmaxUniforms) == 7 * 16 + 16 * 16, "must match shaders/minmax/minmax.glsl");
+static_assert(sizeof(MinmaxUniforms) == 10 * 16, "must match shaders/minmax/minmax.glsl");
 
 }  // namespace vs::passes

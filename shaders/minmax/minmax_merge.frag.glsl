@@ -1,0 +1,16 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// The odd levels of the min-max tree, built in the second ping-pong texture, copied into the
+// same rectangle of the first, so that the traversal reads every node from one texture
+// (engine/passes/minmax/tree_atlas.hpp). One draw per odd level, its rectangle the scissor.
+
+layout(set = 0, binding = 0) uniform sampler2D oddLevels;
+layout(push_constant) uniform Atlas {
+    vec4 size;  // atlas width, height
+} atlas;
+
+layout(location = 0) out vec2 minMax;
+
+void main() {
+    minMax = textureLod(oddLevels, (floor(gl_FragCoord.xy) + 0.5) / atlas.size.xy, 0.0).rg;
+}

@@ -1,0 +1,161 @@
+// The GPU layouts of the min-max passes (engine/passes/minmax): the tree atlas (every level
+// in one texture, origins from a formula the shader evaluates) and the packed tables (four
+// SVD terms a texel), checked against the CPU tables they are made from.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "minmax/epipolar_setup.hpp"
+#include "minmax/scattering_tables.hpp"
+#include "passes/minmax/gpu_tables.hpp"
+#include "passes/minmax/tree_atlas.hpp"
+#include "support/test_scenes.hpp"
+
+namespace {
+
+using vs::passes::GpuTables;
+using vs::passes::TreeAtlas;
+
+// Level k's origin as shaders/minmax/scatter.glsl computes it from the node size 2^k.
+glm::vec2 shaderOrigin(const TreeAtlas& a, uint32_t level) {
+    const float size = std::exp2(float(level));
+    return size > 1.5f ? glm::vec2(a.formula.x - a.formula.y / size, a.formula.z) : glm::vec2(0);
+}
+
+void expectTreeFits(uint32_t columns, uint32_t slices) {
+    SCOPED_TRACE(testing::Message() << columns << " columns, " << slices << " slices");
+    const TreeAtlas a = vs::passes::layoutTreeAtlas(columns, slices);
+    ASSERT_EQ(a.width.size(), a.origin.size());
+    EXPECT_EQ(a.width.front(), columns);
+    EXPECT_EQ(a.width.back(), 1u);
+    EXPECT_LE(a.atlasWidth, 4096u);
+    EXPECT_LE(a.atlasHeight, 4096u);
+    for (uint32_t k = 0; k < a.width.size(); ++k) {
+        if (k > 0) {
+            EXPECT_EQ(a.width[k], (a.width[k - 1] + 1) / 2) << "level " << k;
+        }
+        EXPECT_EQ(glm::vec2(a.origin[k]), shaderOrigin(a, k)) << "level " << k;
+        EXPECT_LE(a.origin[k].x + a.width[k], a.atlasWidth) << "level " << k;
+        EXPECT_LE(a.origin[k].y + slices, a.atlasHeight) << "level " << k;
+        // No two levels share a texel.
+        for (uint32_t j = 0; j < k; ++j) {
+            const bool sameBand = a.origin[j].y == a.origin[k].y;
+            const bool apart = a.origin[j].x + a.width[j] <= a.origin[k].x ||
+                               a.origin[k].x + a.width[k] <= a.origin[j].x;
+            EXPECT_TRUE(!sameBand || apart) << "levels " << j << " and " << k << " overlap";
+        }
+    }
+}
+
+TEST(MinmaxTreeAtlas, EveryLevelFitsWithoutOverlapAndTheShaderFindsIt) {
+    for (uint32_t columns : {1u, 2u, 3u, 7u, 64u, 1000u, 1023u, 1024u, 1025u, 2048u}) {
+        expectTreeFits(columns, 1024);
+    }
+    for (uint32_t columns : {2049u, 3000u, 4095u, 4096u}) {
+        expectTreeFits(columns, 2048);  // the levels go to a second band of rows
+    }
+}
+
+TEST(MinmaxTreeAtlas, RefusesATreeAboveTheTextureLimitNamingTheFlags) {
+    try {
+        vs::passes::layoutTreeAtlas(3000, 4096);
+        FAIL() << "a 4096 x 8192 atlas was accepted";
+    } catch (const vs::Error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("--columns 3000"), std::string::npos) << message;
+        EXPECT_NE(message.find("--slices 4096"), std::string::npos) << message;
+    }
+}
+
+// sum_i B_i(beta_k) P_i(edge j) per channel, from the CPU tables.
+glm::dvec3 cpuSum(const vs::minmax::ScatteringTables& t, uint32_t k, uint32_t j) {
+    glm::dvec3 sum(0.0);
+    for (uint32_t i = 0; i < t.terms; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            sum[c] += double(t.b[(size_t{i} * t.betaTableSize + k) * 4 + c]) *
+                      double(t.p[(size_t{i} * (t.columns + 1) + j) * 4 + c]);
+        }
+    }
+    return sum;
+}
+
+// The same from the packed tables, as the traversal forms it.
+glm::dvec3 packedSum(const GpuTables& g, uint32_t k, uint32_t j) {
+    glm::dvec3 sum(0.0);
+    for (uint32_t c = 0; c < 3; ++c) {
+        const uint32_t channel = g.sumChannels > 1 ? c : 0;
+        for (uint32_t group = 0; group < g.groups; ++group) {
+            const uint32_t row = channel * g.groups + group;
+            const uint32_t bRow = (g.kernelChannels > 1 ? channel * g.groups : 0) + group;
+            sum[c] += vs::passes::packedLaneSum(g.b, g.p, g.betaTableSize, g.columns + 1, k, j,
+                                                bRow, row);
+        }
+        sum[c] *= g.scale[c];
+    }
+    return sum;
+}
+
+void expectPackedMatches(const vs::scene::Scene& scene, uint32_t terms, uint32_t kernelChannels) {
+    vs::minmax::MinmaxSettings settings;
+    settings.terms = terms;
+    settings.columns = 64;
+    settings.slices = 64;
+    const vs::minmax::EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, 64, 48, settings);
+    const vs::minmax::ScatteringTables t = vs::minmax::makeScatteringTables(scene, setup, settings);
+    const GpuTables g = vs::passes::packTables(t, false);
+    SCOPED_TRACE(testing::Message() << terms << " terms");
+    EXPECT_EQ(g.groups, (terms + 3) / 4);
+    EXPECT_EQ(g.kernelChannels, kernelChannels);
+    EXPECT_EQ(g.sumChannels, kernelChannels);
+    EXPECT_EQ(g.b.size(), size_t{4} * t.betaTableSize * kernelChannels * g.groups);
+    for (uint32_t k = 0; k < t.betaTableSize; k += 7) {
+        for (uint32_t j = 0; j <= t.columns; j += 5) {
+            const glm::dvec3 want = cpuSum(t, k, j);
+            const glm::dvec3 got = packedSum(g, k, j);
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(got[c], want[c], 1e-5 * std::max(1.0, std::abs(want[c])))
+                    << "beta " << k << ", edge " << j << ", channel " << c;
+            }
+        }
+    }
+}
+
+TEST(MinmaxPackedTables, FourTermsATexelGiveTheSameSumsAsTheCpuTables) {
+    vs::scene::Scene grey = vs::test::occluderScene(vs::scene::LightType::Point);
+    // sigma_t = 0.3125 in every channel (exact sums), sigma_s coloured.
+    grey.medium =
+        vs::scene::Medium{glm::dvec3(0.25, 0.125, 0.0625), glm::dvec3(0.0625, 0.1875, 0.25), 0.3};
+    for (uint32_t terms : {1u, 4u, 5u, 16u}) {
+        expectPackedMatches(grey, terms, 1);  // one sigma_t: one kernel, scaled per channel
+    }
+    vs::scene::Scene coloured = grey;
+    coloured.medium =
+        vs::scene::Medium{glm::dvec3(0.2, 0.1, 0.05), glm::dvec3(0.05, 0.1, 0.3), 0.3};
+    for (uint32_t terms : {3u, 8u}) {
+        expectPackedMatches(coloured, terms, 3);  // three sigma_t: three kernels
+    }
+}
+
+TEST(MinmaxPackedTables, AColouredLightKeepsThreeSumsAndAChannelWithoutScatteringStaysDark) {
+    vs::scene::Scene s = vs::test::occluderScene(vs::scene::LightType::Spot);
+    s.medium = vs::scene::Medium{glm::dvec3(0.25, 0.0, 0.125), glm::dvec3(0.0625, 0.3125, 0.1875),
+                                 0.0};  // sigma_t = 0.3125 everywhere
+    vs::minmax::MinmaxSettings settings;
+    settings.columns = 32;
+    settings.slices = 32;
+    const vs::minmax::EpipolarSetup setup = vs::minmax::makeEpipolarSetup(s, 32, 24, settings);
+    const vs::minmax::ScatteringTables t = vs::minmax::makeScatteringTables(s, setup, settings);
+    const GpuTables g = vs::passes::packTables(t, true);
+    EXPECT_EQ(g.kernelChannels, 1u);
+    EXPECT_EQ(g.sumChannels, 3u);
+    EXPECT_EQ(g.scale.g, 0.0f);
+    EXPECT_GT(g.scale.r, 0.0f);
+    for (float v : g.b) {
+        EXPECT_TRUE(std::isfinite(v));
+    }
+}
+
+}  // namespace
