@@ -34,7 +34,10 @@ bool rayMarched(const MinmaxFrame& frame, const MinmaxSettings& settings, const 
     const PixelCoordinates<float> p = pixelCoordinates(frame.setup.frameFloat(), v, farDistance);
     const float angle = float(settings.epipoleAngle);
     const float span = float(settings.minRaySpan * frame.setup.columnMax);
-    return p.beta < angle || float(kPiD) - p.beta < angle || p.end < span;
+    const bool tail =
+        frame.tables && tailMarched(*frame.tables, settings, float(frame.setup.lightDistance),
+                                    p.sinBeta, p.cosBeta, p.end, farDistance);
+    return p.beta < angle || float(kPiD) - p.beta < angle || p.end < span || tail;
 }
 
 glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,

@@ -54,7 +54,8 @@ glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,
 
 /// Whether the pixel with unit ray v is ray-marched instead of traversed: within
 /// epipoleAngle of the epipole or the anti-epipole, or with a far-plane end coordinate below
-/// minRaySpan * columnMax. `farDistance` = camera zfar / dot(v, forward).
+/// minRaySpan * columnMax, or (point and spot lights) with a far-plane end closer to pi - beta
+/// than tailThreshold. `farDistance` = camera zfar / dot(v, forward).
 bool rayMarched(const MinmaxFrame& frame, const MinmaxSettings& settings, const glm::vec3& v,
                 float farDistance);
 

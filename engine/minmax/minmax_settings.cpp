@@ -43,6 +43,9 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (!(s.minRaySpan >= 0.0 && s.minRaySpan < 1.0)) {
         fail("MinmaxSettings::minRaySpan {} is not in [0, 1)", s.minRaySpan);
     }
+    if (!(s.tailCells >= 0.0 && s.tailCells <= 64.0)) {
+        fail("--tail-cells {} is not in [0, 64]", s.tailCells);
+    }
     if (s.maxIterations < 1 || s.maxIterations > 65536) {
         fail("--max-iterations {} is not in [1, 65536]", s.maxIterations);
     }

@@ -31,6 +31,13 @@ struct MinmaxSettings {
     /// light the whole ray is squeezed into a sliver of the tables' gamma range, and near a
     /// directional light's epipole it crosses only a few columns (README: "Near the epipole").
     double minRaySpan = 0.0625;
+    /// Point and spot lights: pixels whose far-plane end lies within tailCells SVD grid cells
+    /// (in gamma) of pi - beta are ray-marched too. The ray's tail, where the medium's
+    /// attenuation acts (s ~ 1 / sigma_t), then sits in gamma within D sin(beta) sigma_t of
+    /// pi - beta, inside the grid's last cell, whose linear interpolation runs to the value at
+    /// the far plane: the eye next to a spot light lost 9% (README: "Near the epipole").
+    /// 0 turns it off.
+    double tailCells = 1.0;
     uint32_t maxIterations = 512;  ///< traversal steps per pixel before the fallback march
     uint32_t fallbackSteps = 64;   ///< steps of the march that finishes a bound-hit pixel
 };

@@ -171,6 +171,7 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
 
     t.scale = scale;
     t.sharedKernel = bySigma.size() == 1;
+    t.sigmaTMax = std::max({sigmaT.x, sigmaT.y, sigmaT.z});
 
     // The number of terms, and the residual it leaves.
     const uint32_t rank = std::min(t.gridBeta, t.gridGamma);
@@ -261,6 +262,10 @@ TexturedPrefix makeTexturedPrefix(const ScatteringTables& tables, std::span<cons
         }
     }
     return out;
+}
+
+double tailThreshold(const ScatteringTables& tables, const MinmaxSettings& settings) {
+    return settings.tailCells * tables.gammaMax / double(tables.gridGamma - 1);
 }
 
 float betaCoordinate(const ScatteringTables& tables, float beta) {

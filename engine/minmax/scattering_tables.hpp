@@ -16,7 +16,9 @@
 //   TexturedPrefix::p: terms layers, each width columns + 1, height slices. Layer i, texel
 //                (j, r) = P_i(row r, edge j) = sum_{m < j} T(r, m) gammaColumn(m, i).
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -46,6 +48,7 @@ struct ScatteringTables {
     /// Every channel has the same sigma_t, so one SVD serves all three: Gamma_i is the same in
     /// R, G and B, and B_i differs between channels only by `scale`.
     bool sharedKernel = false;
+    double sigmaTMax = 0.0;  ///< the largest channel of sigma_t
     /// Singular values of each channel's (normalised) grid, largest first.
     std::array<std::vector<double>, 3> singularValues;
     std::vector<float> b;            ///< see the layout above
@@ -56,6 +59,47 @@ struct ScatteringTables {
 /// Point and spot lights only (a directional light needs no tables: directional.hpp).
 ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
                                       const MinmaxSettings& settings);
+
+/// settings.tailCells SVD grid cells in gamma (minmax_settings.hpp; 0 when tailCells is 0).
+double tailThreshold(const ScatteringTables& tables, const MinmaxSettings& settings);
+
+/// Pixels whose ray reaches into the last `threshold` of gamma before pi - beta and whose
+/// medium attenuation exp(-sigma_t (s + r)) changes by more than this there are ray-marched.
+inline constexpr double kTailAttenuationChange = 0.1;
+
+/// sigma_t ((s + r) at the far end - (s + r) where the ray enters the last `threshold` of
+/// gamma before pi - beta), r the distance to the light; 0 when the ray ends before. In that
+/// stretch the grid's last cell interpolates linearly towards the clamped far value, which
+/// a strong attenuation makes a cliff (the eye next to a spot light: -9%). Thin media have
+/// no cliff there, whatever the angle.
+template <typename Real>
+Real tailAttenuationChange(Real lightDistance, Real sinBeta, Real cosBeta, Real gammaFar,
+                           Real farDistance, Real threshold, Real sigmaT) {
+    const Real pi = Real(3.14159265358979323846);
+    const Real beta = std::atan2(sinBeta, cosBeta);
+    if (!(threshold > Real(0)) || !(pi - beta - gammaFar < threshold)) {
+        return Real(0);
+    }
+    // The point at remaining angle `threshold`: atan2(D sin beta, s - D cos beta) = threshold.
+    const Real sCell =
+        std::max(Real(0), lightDistance * cosBeta + lightDistance * sinBeta / std::tan(threshold));
+    const auto pathToLight = [&](Real s) {
+        const Real r2 =
+            s * s + lightDistance * lightDistance - Real(2) * s * lightDistance * cosBeta;
+        return s + std::sqrt(std::max(r2, Real(0)));
+    };
+    return sigmaT *
+           std::max(Real(0), pathToLight(farDistance) - pathToLight(std::min(sCell, farDistance)));
+}
+
+/// Whether the tail criterion above marches the pixel (ray angle beta, far-plane gamma_end).
+template <typename Real>
+bool tailMarched(const ScatteringTables& tables, const MinmaxSettings& settings, Real lightDistance,
+                 Real sinBeta, Real cosBeta, Real gammaFar, Real farDistance) {
+    return tailAttenuationChange(lightDistance, sinBeta, cosBeta, gammaFar, farDistance,
+                                 Real(tailThreshold(tables, settings)),
+                                 Real(tables.sigmaTMax)) > Real(kTailAttenuationChange);
+}
 
 /// Per-row prefix sums for a textured light (spot falloff and projector, algorithm.md 8).
 struct TexturedPrefix {

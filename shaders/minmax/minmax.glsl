@@ -11,6 +11,7 @@ layout(set = 0, binding = 5, std140) uniform Minmax {
     vec4 lanes;   // groups (4 terms a texel), sumChannels, kernelChannels, atlasHeight
     vec4 scale;   // rgb: multiplies the sums (engine/passes/minmax/gpu_tables.hpp)
     vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
+    vec4 tail;        // threshold in gamma (0: none), sigma_t max, attenuation change
 } mm;
 
 const float kTwoPi = 6.28318530717959;
@@ -44,6 +45,20 @@ float endCoordinate(float sinBeta, float cosBeta, float d) {
     return mm.tree.z > 0.5 ? d * sinBeta : atan(d * sinBeta, mm.l.w - d * cosBeta);
 }
 
+// minmax::tailAttenuationChange (engine/minmax/scattering_tables.hpp): how much the medium's
+// attenuation changes over the part of the ray in the last mm.tail.x of gamma before pi - beta.
+float tailAttenuationChange(float sinBeta, float cosBeta, float beta, float gammaFar, float far) {
+    if (!(mm.tail.x > 0.0) || !(3.14159265358979 - beta - gammaFar < mm.tail.x)) {
+        return 0.0;
+    }
+    float D = mm.l.w;
+    float sCell = max(0.0, D * cosBeta + D * sinBeta / tan(mm.tail.x));
+    float s = min(sCell, far);
+    float pathCell = s + sqrt(max(s * s + D * D - 2.0 * s * D * cosBeta, 0.0));
+    float pathFar = far + sqrt(max(far * far + D * D - 2.0 * far * D * cosBeta, 0.0));
+    return mm.tail.y * max(0.0, pathFar - pathCell);
+}
+
 // Pixels ray-marched instead of traversed: near the epipole or anti-epipole, or with a
 // far-plane end coordinate too short for the tables (engine/minmax/README.md).
 bool marchedPixel(vec3 v) {
@@ -54,5 +69,6 @@ bool marchedPixel(vec3 v) {
         return true;
     }
     float far = frame.cameraPosition.w / max(dot(v, frame.cameraForward.xyz), 1e-6);
-    return endCoordinate(sinBeta, cosBeta, far) < mm.march.y;
+    float end = endCoordinate(sinBeta, cosBeta, far);
+    return end < mm.march.y || tailAttenuationChange(sinBeta, cosBeta, beta, end, far) > mm.tail.z;
 }

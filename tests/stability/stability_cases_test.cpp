@@ -142,10 +142,6 @@ scene::Scene oneTexel(LightType type) {
 constexpr const char* kAngular =
     "256 equal steps in s undersample angular features seen from the light (projector panes, "
     "grate shadows) on rays that pass near it but not within the 2 steps that switch to phi";
-constexpr const char* kSliver =
-    "eye 1e-3 from a spot light: every ray's stretch beyond a few mm lies in gamma within "
-    "D sin(beta) of pi - beta, far below one SVD grid cell, so the tables cannot hold its "
-    "attenuation; N <= 4 at 1024 slices (DX9 height of the per-row tables)";
 constexpr const char* kDense =
     "sigma_t D = 80: the kernel exp(-sigma_t D (sin b + sin g) / sin(b + g)) is a ridge along "
     "beta ~ 0 narrower than the 64-grid cells next to the epipole; the signal is e^-80";
@@ -289,34 +285,32 @@ const std::vector<StabilityCase>& cases() {
                      return s;
                  },
              .finiteOnly = true});
-        // On the cone's axis 1e-3 in front of the light, looking along the beam.
-        add({.name = "eye_near_spot_inside",
-             .make =
-                 [](const Size& z) {
-                     scene::Scene s = colonnade();
-                     s.light.position = s.camera.position - 1e-3 * s.light.direction;
-                     aimAntiEpipoleAt(s, 0.0, 0.0, z.aspect());
-                     return s;
-                 },
-             .minmaxBound = 0.06,
-             .why = kSliver,
-             .remedy =
-                 [](render::RenderSettings& s) {
-                     s.minmax.slices = 256;
-                     s.minmax.terms = 16;
-                 },
-             .reportedResidual = 0.1});
+        // On the cone's axis 1e-3 in front of the light, looking along the beam. Every ray's
+        // stretch beyond a few mm lies in gamma within D sin(beta) of pi - beta, inside the SVD
+        // grid's last cell: the tail criterion (--tail-cells) marches every pixel (the tables
+        // gave 4.0% here, 9.3% in the next case).
+        add({.name = "eye_near_spot_inside", .make = [](const Size& z) {
+                 scene::Scene s = colonnade();
+                 s.light.position = s.camera.position - 1e-3 * s.light.direction;
+                 aimAntiEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
         // 1e-3 behind the light (outside the cone), looking along the beam.
-        add({.name = "eye_near_spot_outside",
-             .make =
-                 [](const Size& z) {
-                     scene::Scene s = colonnade();
-                     s.light.position = s.camera.position + 1e-3 * s.light.direction;
-                     aimEpipoleAt(s, 0.0, 0.0, z.aspect());
-                     return s;
-                 },
-             .minmaxBound = 0.12,
-             .why = kSliver});
+        add({.name = "eye_near_spot_outside", .make = [](const Size& z) {
+                 scene::Scene s = colonnade();
+                 s.light.position = s.camera.position + 1e-3 * s.light.direction;
+                 aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
+        // A flashlight: the eye 1 m behind the spot light, looking along its beam. The rays'
+        // tails (s ~ 1 / sigma_t = 20 m) lie within 0.05 sin(beta) of pi - beta (4.9% without
+        // the tail criterion, which marches the pixels whose attenuation changes there).
+        add({.name = "flashlight_spot", .make = [](const Size& z) {
+                 scene::Scene s = colonnade();
+                 s.camera.position = s.light.position - 1.0 * s.light.direction;
+                 aimEpipoleAt(s, 0.0, 0.0, z.aspect());
+                 return s;
+             }});
 
         // The eye inside the projector's beam (0.4 rad off its axis, inner cone 0.44) 6 m
         // from the light, looking back at it: every ray starts in the textured light.

@@ -106,6 +106,12 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->capture_default_str()
         ->group(mm);
     command
+        .add_option("--tail-cells", m.tailCells,
+                    "point and spot lights: pixels whose far-plane end is within this many SVD "
+                    "grid cells of pi - beta are ray-marched (0: none)")
+        ->capture_default_str()
+        ->group(mm);
+    command
         .add_option("--max-iterations", m.maxIterations,
                     "traversal steps per pixel; a pixel that reaches it is finished by a march "
                     "and counted")

@@ -32,18 +32,29 @@ std::unique_ptr<vk::Image> uploadTable(vk::Context& context, uint32_t width, uin
 // the exact thresholds; the CPU answers with slightly wider ones, so that a pixel the shader
 // leaves to the epipole pass never finds that pass culled.
 bool anyPixelMarched(const scene::Scene& scene, const minmax::EpipolarSetup& setup,
+                     const std::optional<minmax::ScatteringTables>& tables,
                      const minmax::MinmaxSettings& settings, uint32_t width, uint32_t height) {
     const scene::Camera& camera = scene.camera;
     const glm::dvec3 forward = glm::normalize(camera.forward);
     const double angle = settings.epipoleAngle * 1.01;
     const double shortRay = settings.minRaySpan * setup.columnMax * 1.01;
+    // The tail criterion with a 1% wider threshold and a 1% lower attenuation change.
+    minmax::MinmaxSettings wide = settings;
+    wide.tailCells *= 1.01;
+    const auto tailWide = [&](double sinBeta, double cosBeta, double gammaFar, double far) {
+        return tables && minmax::tailAttenuationChange(
+                             setup.lightDistance, sinBeta, cosBeta, gammaFar, far,
+                             minmax::tailThreshold(*tables, wide),
+                             tables->sigmaTMax) > 0.99 * minmax::kTailAttenuationChange;
+    };
     const minmax::EpipolarFrame<double> frame = setup.frame();
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
             const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
             const double far = camera.zfar / std::max(glm::dot(v, forward), 1e-6);
             const minmax::PixelCoordinates<double> p = minmax::pixelCoordinates(frame, v, far);
-            if (p.beta < angle || minmax::kPiD - p.beta < angle || p.end < shortRay) {
+            if (p.beta < angle || minmax::kPiD - p.beta < angle || p.end < shortRay ||
+                tailWide(p.sinBeta, p.cosBeta, p.end, far)) {
                 return true;
             }
         }
@@ -106,7 +117,7 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
             dx9::kMaxImageSide);
     }
     state->atlas = layoutTreeAtlas(setup.columns, setup.slices);
-    state->epipolePass = anyPixelMarched(scene, setup, settings, width, height);
+    state->epipolePass = anyPixelMarched(scene, setup, state->tables, settings, width, height);
 
     const minmax::EpipolarFrame<float> f = setup.frameFloat();
     MinmaxUniforms& u = state->uniforms;
@@ -123,6 +134,12 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
                         state->epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f,
                         float(settings.maxIterations), float(settings.fallbackSteps));
     const TreeAtlas& atlas = state->atlas;
+    u.tail = glm::vec4(0.0f);  // x = 0: no tail criterion
+    if (state->epipolePass && state->tables) {
+        u.tail =
+            glm::vec4(float(minmax::tailThreshold(*state->tables, settings)),
+                      float(state->tables->sigmaTMax), float(minmax::kTailAttenuationChange), 0.0f);
+    }
     u.tree = glm::vec4(float(atlas.width.size()), float(atlas.atlasWidth),
                        setup.directional ? 1.0f : 0.0f, state->textured ? 1.0f : 0.0f);
     u.lanes = glm::vec4(0.0f, 1.0f, 1.0f, float(atlas.atlasHeight));

@@ -16,7 +16,9 @@ struct MinmaxUniforms {
     glm::vec4 lanes;  // groups, sumChannels, kernelChannels, atlasHeight (gpu_tables.hpp)
     glm::vec4 scale;  // rgb: multiplies the sums (sigma_s I0 for a shared kernel, else 1)
     glm::vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
+    glm::vec4 tail;        // threshold in gamma (0: none), sigma_t max, attenuation change
+                           // (scattering_tables.hpp)
 };
-static_assert(sizeof(MinmaxUniforms) == 10 * 16, "must match shaders/minmax/minmax.glsl");
+static_assert(sizeof(MinmaxUniforms) == 11 * 16, "must match shaders/minmax/minmax.glsl");
 
 }  // namespace vs::passes
