@@ -36,14 +36,21 @@ vec2 readNode(float size, float index) {
 float readS(float column) { return readNode(1.0, column).r; }
 
 #if !defined(SCATTER_DIRECTIONAL)
-// P of table row y at continuous column coordinate x (edges at integers, linear between).
-vec4 prefix(float y, float x) {
-    float width = mm.grid.y + 1.0;
+vec2 pSize() {
     float rows = mm.lanes.y * mm.lanes.x * (mm.tree.w > 0.5 ? mm.grid.x : 1.0);
-    float i0 = min(floor(x), width - 2.0);
-    float f = x - i0;
-    return mix(texel(pTable, i0, y, vec2(width, rows)), texel(pTable, i0 + 1.0, y, vec2(width, rows)),
-               f);
+    return vec2(mm.tree.w > 0.5 ? mm.prefix.y : mm.grid.y + 1.0, rows);
+}
+
+// P of table row y at continuous column coordinate x: texel i holds column edge
+// min(i k, columns) (k = mm.prefix.x; 1 for every table but a spot falloff's per-row sums),
+// linear between.
+vec4 prefix(float y, float x) {
+    vec2 size = pSize();
+    float k = mm.tree.w > 0.5 ? mm.prefix.x : 1.0;
+    float i0 = min(floor(x / k), size.x - 2.0);
+    float e0 = i0 * k;
+    float f = (x - e0) / (min(e0 + k, mm.grid.y) - e0);
+    return mix(texel(pTable, i0, y, size), texel(pTable, i0 + 1.0, y, size), f);
 }
 #endif
 
@@ -94,12 +101,12 @@ float laneRow(int c, int g) {
 
 // Constant trip counts, unrolled: every array index is then a constant, which keeps the
 // arrays in registers (a dynamic index makes lavapipe gather from memory, per lane).
+// Column edge x (or the ray's end): P between two texels.
 void addEdge(float x, float sign) {
-    vec2 size = vec2(mm.grid.y + 1.0, mm.lanes.y * mm.lanes.x * (mm.tree.w > 0.5 ? mm.grid.x : 1.0));
     [[unroll]] for (int c = 0; c < 3; ++c) {
         [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
             if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
-                gAcc[c * kMaxGroups + g] += sign * texel(pTable, x, laneRow(c, g), size);
+                gAcc[c * kMaxGroups + g] += sign * prefix(laneRow(c, g), x);
             }
         }
     }
@@ -138,10 +145,12 @@ float edgeOf(bool lit, float a) {
     return a;
 }
 
-// The first eight edges of a ray wait in registers and are read after the walk, all pixels
-// of a SIMD group together; reading each at once cost a round of reads in every iteration in
-// which any one pixel of the group met an edge. Edges alternate open (-) and close (+), the
-// first one opening. Later edges are read at once.
+// Edges wait in registers, eight at most, and are read outside the walk's loop, all pixels of
+// a SIMD group together: reading each at once cost a round of reads in every iteration in
+// which any one pixel of the group met an edge, and the reads' code inside the loop slowed
+// every iteration (lavapipe: 143 -> 105 ms on colonnade at 512x512). Edges alternate open (-)
+// and close (+), the first one opening; the buffer is emptied only when full (8, an even
+// count) or at the end, so an edge's sign is its slot's parity.
 const float kEdgeSlots = 8.0;
 vec4 gEdgesLow;
 vec4 gEdgesHigh;
@@ -153,13 +162,17 @@ void meetEdge(float x) {
     addEdge(x, gOpen ? -1.0 : 1.0);
     return;
 #endif
-    if (gEdges < kEdgeSlots) {
-        gEdgesLow = mix(gEdgesLow, vec4(x), equal(vec4(gEdges), vec4(0.0, 1.0, 2.0, 3.0)));
-        gEdgesHigh = mix(gEdgesHigh, vec4(x), equal(vec4(gEdges), vec4(4.0, 5.0, 6.0, 7.0)));
-    } else {
-        addEdge(x, gOpen ? -1.0 : 1.0);
-    }
+    gEdgesLow = mix(gEdgesLow, vec4(x), equal(vec4(gEdges), vec4(0.0, 1.0, 2.0, 3.0)));
+    gEdgesHigh = mix(gEdgesHigh, vec4(x), equal(vec4(gEdges), vec4(4.0, 5.0, 6.0, 7.0)));
     gEdges += 1.0;
+}
+
+bool edgesFull() {
+#if defined(SCATTER_DIRECTIONAL)
+    return false;
+#else
+    return gEdges >= kEdgeSlots;
+#endif
 }
 
 void readWaitingEdges() {
@@ -172,6 +185,7 @@ void readWaitingEdges() {
         float x = dot(gEdgesLow, low) + dot(gEdgesHigh, high);
         addEdge(x, mod(float(k), 2.0) < 0.5 ? -1.0 : 1.0);
     }
+    gEdges = 0.0;
 }
 
 float gC;
@@ -239,28 +253,38 @@ void main() {
     climb();
     bool covered = false;
     int maxIterations = int(mm.march.z);
-    for (int it = 0; it < kMaxTraversal; ++it) {
-        if (it >= maxIterations || !(gC < gEnd)) {
+    int it = 0;
+    // The walk, in rounds that end when eight edges wait: the loop that reads the tree holds
+    // no table reads.
+    for (int round = 0; round < kMaxTraversal; ++round) {
+        for (int step = 0; step < kMaxTraversal; ++step) {
+            if (it >= maxIterations || !(gC < gEnd) || edgesFull()) {
+                break;
+            }
+            ++it;
+            vec2 node = readNode(gSize, floor(gC / gSize));
+            float edge = -1.0;
+            if (node.x > gBeta || node.y <= gBeta) {
+                edge = edgeOf(node.x > gBeta, gC);
+                if (gC + gSize > gEnd) {
+                    covered = true;  // the node holds the rest of the ray (traversal_cpu.hpp)
+                    gC = gEnd;
+                } else {
+                    gC += gSize;
+                    climb();
+                }
+            } else {
+                gLevel -= 1.0;
+                gSize *= 0.5;
+            }
+            if (edge >= 0.0) {
+                meetEdge(edge);
+            }
+        }
+        if (!edgesFull()) {
             break;
         }
-        vec2 node = readNode(gSize, floor(gC / gSize));
-        float edge = -1.0;
-        if (node.x > gBeta || node.y <= gBeta) {
-            edge = edgeOf(node.x > gBeta, gC);
-            if (gC + gSize > gEnd) {
-                covered = true;  // the node holds the rest of the ray (traversal_cpu.hpp)
-                gC = gEnd;
-            } else {
-                gC += gSize;
-                climb();
-            }
-        } else {
-            gLevel -= 1.0;
-            gSize *= 0.5;
-        }
-        if (edge >= 0.0) {
-            meetEdge(edge);
-        }
+        readWaitingEdges();
     }
     // The last column whose centre is not beyond the ray's end: a ray ending on a lit surface
     // is lit up to its end, but the light ray through its end column's centre can pass beyond
@@ -278,12 +302,18 @@ void main() {
             }
             float edge = edgeOf(readS(min(a + floor(0.5 * q), cLast)) > gBeta, a);
             if (edge >= 0.0) {
+                if (edgesFull()) {
+                    readWaitingEdges();
+                }
                 meetEdge(edge);
             }
         }
     } else if (!covered && xEnd > gEnd) {
         float edge = edgeOf(readS(cLast) > gBeta, gEnd);
         if (edge >= 0.0) {
+            if (edgesFull()) {
+                readWaitingEdges();
+            }
             meetEdge(edge);
         }
     }

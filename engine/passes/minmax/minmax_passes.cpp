@@ -100,6 +100,7 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     state->setup = minmax::makeEpipolarSetup(scene, width, height, settings);
     const minmax::EpipolarSetup& setup = state->setup;
     state->textured = scene.light.type == scene::LightType::Spot;
+    state->prefixStride = state->textured && !scene.light.texture ? kFalloffStride : 1;
     if (!setup.directional) {
         state->tables = minmax::makeScatteringTables(scene, setup, settings);
     }
@@ -140,6 +141,8 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
             glm::vec4(float(minmax::tailThreshold(*state->tables, settings)),
                       float(state->tables->sigmaTMax), float(minmax::kTailAttenuationChange), 0.0f);
     }
+    const uint32_t coarse = (setup.columns + state->prefixStride - 1) / state->prefixStride;
+    u.prefix = glm::vec4(float(state->prefixStride), float(coarse + 1), 0.0f, 0.0f);
     u.tree = glm::vec4(float(atlas.width.size()), float(atlas.atlasWidth),
                        setup.directional ? 1.0f : 0.0f, state->textured ? 1.0f : 0.0f);
     u.lanes = glm::vec4(0.0f, 1.0f, 1.0f, float(atlas.atlasHeight));
@@ -309,7 +312,9 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     }
     if (state.textured) {
         const GpuTables& g = *state.gpuTables;
-        const fg::ImageDesc desc{.width = columns + 1, .height = slices * g.sumChannels * g.groups};
+        // Texel x holds P at column edge min(x * stride, columns).
+        const uint32_t coarse = (columns + state.prefixStride - 1) / state.prefixStride;
+        const fg::ImageDesc desc{.width = coarse + 1, .height = slices * g.sumChannels * g.groups};
         const fg::ImageHandle gammaColumn = importTable("svd-Gamma-per-column", *state.gammaColumn);
         graph.addPass(
             "prefix init", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
@@ -335,9 +340,9 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
                 };
             });
-        // Texel 0 is 0, so `columns` texels to the left of texel `columns` is everything.
+        // Texel 0 is 0, so `coarse` texels to the left of texel `coarse` is everything.
         uint32_t step = 0;
-        for (uint32_t reach = 1; reach < columns; reach *= kPrefixRadix, ++step) {
+        for (uint32_t reach = 1; reach < coarse; reach *= kPrefixRadix, ++step) {
             graph.addPass(fmt::format("prefix step {}", step), fg::PassForm::Fragment,
                           [&](fg::PassBuilder& b) -> fg::ExecuteFn {
                               const fg::ImageHandle source = prefix;

@@ -31,6 +31,7 @@ struct MinmaxFrameState {
     std::optional<minmax::ScatteringTables> tables;  ///< point and spot lights
     MinmaxUniforms uniforms{};
     bool textured = false;               ///< spot light: per-row prefix sums of Gamma_i T
+    uint32_t prefixStride = 1;           ///< columns a texel of the per-row sums (kFalloffStride)
     bool epipolePass = false;            ///< some pixel is ray-marched instead of traversed
     TreeAtlas atlas;                     ///< where S and each tree level sit
     std::optional<GpuTables> gpuTables;  ///< the tables as uploaded (four terms a texel)
@@ -54,6 +55,12 @@ struct MinmaxInputs {
 /// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach
 /// by it (2 is Hillis-Steele). 1024 columns take 4 passes at 8 instead of 10 at 2.
 inline constexpr uint32_t kPrefixRadix = 8;
+
+/// A spot light without a projector texture keeps its per-row sums every 4th column edge:
+/// T is then its falloff alone, smooth over tens of columns, so P interpolates linearly
+/// between those edges, and the prefix passes write a quarter of the texels. A projector
+/// texture has detail at the column scale: stride 1.
+inline constexpr uint32_t kFalloffStride = 4;
 
 /// Adds the passes; returns the in-scattered radiance (RGBA32F; alpha 1 traversed, 2 the
 /// traversal hit its bound, 0 ray-marched near the epipole).

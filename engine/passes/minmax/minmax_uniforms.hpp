@@ -18,7 +18,8 @@ struct MinmaxUniforms {
     glm::vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
     glm::vec4 tail;        // threshold in gamma (0: none), sigma_t max, attenuation change
                            // (scattering_tables.hpp)
+    glm::vec4 prefix;      // stride k (columns a texel of the per-row P), its width C + 1
 };
-static_assert(sizeof(MinmaxUniforms) == 11 * 16, "must match shaders/minmax/minmax.glsl");
+static_assert(sizeof(MinmaxUniforms) == 12 * 16, "must match shaders/minmax/minmax.glsl");
 
 }  // namespace vs::passes
