@@ -13,6 +13,7 @@ layout(set = 0, binding = 5, std140) uniform Minmax {
     vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
     vec4 tail;        // threshold in gamma (0: none), sigma_t max, attenuation change
     vec4 prefix;      // stride k (columns a texel of the per-row P), its width C + 1
+    vec4 inverseAtlas;  // 1 / atlasWidth, 1 / atlasHeight
 } mm;
 
 const float kTwoPi = 6.28318530717959;

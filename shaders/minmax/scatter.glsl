@@ -20,6 +20,17 @@ layout(set = 0, binding = 9) uniform sampler2D pTable;  // (columns+1) x lane gr
 
 layout(location = 0) out vec4 scatter;
 
+// The lane-group loops, unrolled: all 12 groups (3 channels of 4), or one with ONE_LANE_GROUP
+// (grey sigma_t and light, up to 4 terms: every shipped scene but the projector). The smaller
+// variant keeps the code in the walk's loop small, which lavapipe runs faster.
+#if defined(ONE_LANE_GROUP)
+const int kChannelLoop = 1;
+const int kGroupLoop = 1;
+#else
+const int kChannelLoop = 3;
+const int kGroupLoop = kMaxGroups;
+#endif
+
 float gRow;
 float gSinBeta;
 float gBeta;
@@ -27,13 +38,18 @@ vec4 gB[kMaxLaneGroups];
 vec3 gSum;
 
 // Node `index` of the level whose nodes span `size` = 2^level columns.
-vec2 readNode(float size, float index) {
-    vec2 origin = size > 1.5 ? vec2(mm.treeLayout.x - mm.treeLayout.y / size, mm.treeLayout.z)
-                             : vec2(0.0);
-    return texel(tree, origin.x + index, origin.y + gRow, vec2(mm.tree.y, mm.lanes.w)).rg;
+// `inverseSize` = 1 / size, exact for a power of two: products instead of divisions in the
+// walk's loop (and the atlas's inverse size from the uniforms: at texel centres the rounding
+// of a product cannot change the texel).
+vec2 readNode(float size, float inverseSize, float index) {
+    vec2 origin = size > 1.5
+                      ? vec2(mm.treeLayout.x - mm.treeLayout.y * inverseSize, mm.treeLayout.z)
+                      : vec2(0.0);
+    vec2 at = vec2(origin.x + index, origin.y + gRow) + 0.5;
+    return textureLod(tree, at * mm.inverseAtlas.xy, 0.0).rg;
 }
 
-float readS(float column) { return readNode(1.0, column).r; }
+float readS(float column) { return readNode(1.0, 1.0, column).r; }
 
 #if !defined(SCATTER_DIRECTIONAL)
 vec2 pSize() {
@@ -103,8 +119,8 @@ float laneRow(int c, int g) {
 // arrays in registers (a dynamic index makes lavapipe gather from memory, per lane).
 // Column edge x (or the ray's end): P between two texels.
 void addEdge(float x, float sign) {
-    [[unroll]] for (int c = 0; c < 3; ++c) {
-        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+    [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
+        [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
             if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
                 gAcc[c * kMaxGroups + g] += sign * prefix(laneRow(c, g), x);
             }
@@ -113,8 +129,8 @@ void addEdge(float x, float sign) {
 }
 
 void closeAtEnd(float xEnd) {
-    [[unroll]] for (int c = 0; c < 3; ++c) {
-        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+    [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
+        [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
             if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
                 gAcc[c * kMaxGroups + g] += prefix(laneRow(c, g), xEnd);
             }
@@ -125,8 +141,8 @@ void closeAtEnd(float xEnd) {
 // gSum[c] = sum over lane groups of B . accumulated P.
 void sumLanes() {
     bool kernelPerChannel = mm.lanes.z > 1.5;
-    [[unroll]] for (int c = 0; c < 3; ++c) {
-        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+    [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
+        [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
             if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
                 vec4 b = kernelPerChannel ? gB[c * kMaxGroups + g] : gB[g];
                 gSum[c] += dot(b, gAcc[c * kMaxGroups + g]);
@@ -191,15 +207,17 @@ void readWaitingEdges() {
 float gC;
 float gLevel;
 float gSize;
+float gInverseSize;  // 1 / gSize
 float gEnd;
 void climb() {
     for (int k = 0; k < 16; ++k) {
-        if (!(gLevel + 1.0 < mm.tree.x && mod(gC, 2.0 * gSize) == 0.0 &&
+        if (!(gLevel + 1.0 < mm.tree.x && fract(gC * 0.5 * gInverseSize) == 0.0 &&
               gC + 2.0 * gSize <= gEnd)) {
             break;
         }
         gLevel += 1.0;
         gSize *= 2.0;
+        gInverseSize *= 0.5;
     }
 }
 
@@ -226,8 +244,8 @@ void main() {
     float b0 = min(floor(bc), bSize - 2.0);
     float bf = bc - b0;
     vec2 bSizes = vec2(bSize, mm.lanes.z * mm.lanes.x);
-    [[unroll]] for (int c = 0; c < 3; ++c) {
-        [[unroll]] for (int g = 0; g < kMaxGroups; ++g) {
+    [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
+        [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
             if (float(c) < mm.lanes.z && float(g) < mm.lanes.x) {
                 float row = float(c) * mm.lanes.x + float(g);
                 gB[c * kMaxGroups + g] =
@@ -243,13 +261,14 @@ void main() {
     gEdgesLow = vec4(0.0);
     gEdgesHigh = vec4(0.0);
 #if !defined(SCATTER_DIRECTIONAL)
-    [[unroll]] for (int q = 0; q < kMaxLaneGroups; ++q) {
+    [[unroll]] for (int q = 0; q < kChannelLoop * kMaxGroups; ++q) {
         gAcc[q] = vec4(0.0);
     }
 #endif
     gC = 0.0;
     gLevel = 0.0;
     gSize = 1.0;
+    gInverseSize = 1.0;
     climb();
     bool covered = false;
     int maxIterations = int(mm.march.z);
@@ -262,7 +281,7 @@ void main() {
                 break;
             }
             ++it;
-            vec2 node = readNode(gSize, floor(gC / gSize));
+            vec2 node = readNode(gSize, gInverseSize, floor(gC * gInverseSize));
             float edge = -1.0;
             if (node.x > gBeta || node.y <= gBeta) {
                 edge = edgeOf(node.x > gBeta, gC);
@@ -276,6 +295,7 @@ void main() {
             } else {
                 gLevel -= 1.0;
                 gSize *= 0.5;
+                gInverseSize *= 2.0;
             }
             if (edge >= 0.0) {
                 meetEdge(edge);

@@ -154,6 +154,8 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
         u.scale = glm::vec4(g.scale, 0.0f);
     }
     u.treeLayout = glm::vec4(atlas.formula, 0.0f);
+    u.inverseAtlas =
+        glm::vec4(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight), 0.0f, 0.0f);
     state->uniformBuffer = std::make_unique<vk::Buffer>(context, sizeof(MinmaxUniforms),
                                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     std::memcpy(state->uniformBuffer->mapped(), &u, sizeof(u));
@@ -385,11 +387,13 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             }
             scatter = b.writeColor(image, 0, fg::LoadOp::Clear);
             const bool directional = state.setup.directional;
+            const bool oneGroup = state.gpuTables && state.gpuTables->groups == 1 &&
+                                  state.gpuTables->sumChannels == 1;
             const fg::ImageHandle distance = inputs.surfaceDistance;
             const fg::ImageHandle treeHandle = tree[0];
             const fg::ImageHandle bHandle = bTable;
             const fg::ImageHandle pHandle = prefix;
-            return [&resources, pushUniforms, directional, distance, treeHandle, bHandle,
+            return [&resources, pushUniforms, directional, oneGroup, distance, treeHandle, bHandle,
                     pHandle](fg::PassContext& ctx) {
                 std::vector<vk::Binding> bindings{
                     {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
@@ -400,6 +404,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                 }
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
                     {.fragmentShader = directional ? "minmax/scatter_directional.frag"
+                                       : oneGroup  ? "minmax/scatter_epipolar_one_group.frag"
                                                    : "minmax/scatter_epipolar.frag",
                      .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
                      .bindings = bindings});

@@ -15,11 +15,12 @@ struct MinmaxUniforms {
     glm::vec4 tree;   // levels, atlasWidth, directional, textured
     glm::vec4 lanes;  // groups, sumChannels, kernelChannels, atlasHeight (gpu_tables.hpp)
     glm::vec4 scale;  // rgb: multiplies the sums (sigma_s I0 for a shared kernel, else 1)
-    glm::vec4 treeLayout;  // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
-    glm::vec4 tail;        // threshold in gamma (0: none), sigma_t max, attenuation change
-                           // (scattering_tables.hpp)
-    glm::vec4 prefix;      // stride k (columns a texel of the per-row P), its width C + 1
+    glm::vec4 treeLayout;    // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
+    glm::vec4 tail;          // threshold in gamma (0: none), sigma_t max, attenuation change
+                             // (scattering_tables.hpp)
+    glm::vec4 prefix;        // stride k (columns a texel of the per-row P), its width C + 1
+    glm::vec4 inverseAtlas;  // 1 / atlasWidth, 1 / atlasHeight
 };
-static_assert(sizeof(MinmaxUniforms) == 12 * 16, "must match shaders/minmax/minmax.glsl");
+static_assert(sizeof(MinmaxUniforms) == 13 * 16, "must match shaders/minmax/minmax.glsl");
 
 }  // namespace vs::passes
