@@ -166,30 +166,20 @@ float edgeOf(bool lit, float a) {
 // which any one pixel of the group met an edge, and the reads' code inside the loop slowed
 // every iteration (lavapipe: 143 -> 105 ms on colonnade at 512x512). Edges alternate open (-)
 // and close (+), the first one opening; the buffer is emptied only when full (8, an even
-// count) or at the end, so an edge's sign is its slot's parity.
+// count) or at the end, so an edge's sign is its slot's parity. A directional light's runs
+// wait the same way: their closed form (three exponentials) kept out of the loop.
 const float kEdgeSlots = 8.0;
 vec4 gEdgesLow;
 vec4 gEdgesHigh;
 float gEdges;
 
 void meetEdge(float x) {
-#if defined(SCATTER_DIRECTIONAL)
-    // No table reads to gather: integrate each run as it closes.
-    addEdge(x, gOpen ? -1.0 : 1.0);
-    return;
-#endif
     gEdgesLow = mix(gEdgesLow, vec4(x), equal(vec4(gEdges), vec4(0.0, 1.0, 2.0, 3.0)));
     gEdgesHigh = mix(gEdgesHigh, vec4(x), equal(vec4(gEdges), vec4(4.0, 5.0, 6.0, 7.0)));
     gEdges += 1.0;
 }
 
-bool edgesFull() {
-#if defined(SCATTER_DIRECTIONAL)
-    return false;
-#else
-    return gEdges >= kEdgeSlots;
-#endif
-}
+bool edgesFull() { return gEdges >= kEdgeSlots; }
 
 void readWaitingEdges() {
     for (int k = 0; k < int(kEdgeSlots); ++k) {
