@@ -19,6 +19,9 @@ struct MinmaxSettings {
     uint32_t columns = 1024;    ///< light-angle columns, 1..4096, any width
     uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
     double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)
+    /// terms == 0: the most terms the caller's tables can hold (a spot light's per-row sums
+    /// on the GPU must fit a 4096-texel height; set by the pass, not a flag).
+    uint32_t automaticTermsCap = kMaxTerms;
     /// SVD sampling grid (beta x gamma). 0 = choose from the phase function's |g|
     /// (svdGridForPhase): 64 for |g| <= 0.5, 128 up to 0.8, 256 above.
     uint32_t gridBeta = 0;

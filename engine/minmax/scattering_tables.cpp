@@ -188,7 +188,8 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
         t.terms = settings.terms;
     } else {
         t.terms = 1;
-        while (t.terms < std::min(kMaxTerms, rank) && worst(t.terms) > settings.errorTarget) {
+        const uint32_t cap = std::max(1u, std::min({kMaxTerms, rank, settings.automaticTermsCap}));
+        while (t.terms < cap && worst(t.terms) > settings.errorTarget) {
             ++t.terms;
         }
     }

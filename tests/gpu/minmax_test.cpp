@@ -101,6 +101,22 @@ TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
     EXPECT_GT(c256, c1024);
 }
 
+// --terms 0 on a textured spot light picks no more terms than its per-row sums can hold
+// (1024 slices x 3 coloured channels: one lane group of four terms), where it used to fail.
+TEST_F(Minmax, AutomaticTermsFitTheSpotLightsTables) {
+    const scene::Scene scene = shipped("projector.gltf");
+    render::Renderer renderer(context(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax, 32, 24);
+    s.minmax.terms = 0;
+    s.minmax.errorTarget = 1e-6;  // more than any cap allows
+    const render::FrameResult frame = renderer.render(s);
+    ASSERT_TRUE(frame.minmax.has_value());
+    EXPECT_EQ(frame.minmax->terms, 4u);
+    EXPECT_EQ(countNonFinite(frame.image), 0u);
+    s.minmax.slices = 256;  // 256 x 3 x 5 groups: room for 20, capped at 16
+    EXPECT_EQ(renderer.render(s).minmax->terms, 16u);
+}
+
 TEST_F(Minmax, BoundHitsAreFinishedAndCounted) {
     const scene::Scene scene = shipped("colonnade.gltf");
     render::Renderer renderer(context(), scene);

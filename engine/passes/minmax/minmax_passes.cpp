@@ -102,7 +102,18 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     state->textured = scene.light.type == scene::LightType::Spot;
     state->prefixStride = state->textured && !scene.light.texture ? kFalloffStride : 1;
     if (!setup.directional) {
-        state->tables = minmax::makeScatteringTables(scene, setup, settings);
+        minmax::MinmaxSettings tableSettings = settings;
+        if (state->textured) {
+            // --terms 0 picks no more terms than the per-row sums can hold: slices x lane
+            // groups (four terms each, three channels with a coloured T or sigma_t)
+            // <= 4096 texels (gpu_tables.hpp).
+            const glm::dvec3 st = scene.medium ? scene.medium->sigmaT() : glm::dvec3(0.0);
+            const bool grey = st.x == st.y && st.y == st.z;
+            const uint32_t channels = scene.light.texture || !grey ? 3 : 1;
+            const uint32_t groups = dx9::kMaxImageSide / std::max(1u, setup.slices * channels);
+            tableSettings.automaticTermsCap = std::max(1u, 4 * groups);
+        }
+        state->tables = minmax::makeScatteringTables(scene, setup, tableSettings);
     }
     if (state->tables) {
         state->gpuTables = packTables(*state->tables, scene.light.texture.has_value());
