@@ -145,21 +145,11 @@ scene::Scene denseGrateScene(scene::LightType type, int bars, double barWidth) {
     scene::Scene s = occluderScene(type);
     s.source = "denseGrateScene";
     s.camera.position = {1.6, 0.5, -1.4};
-    s.camera.forward = glm::normalize(glm::dvec3(-0.3, 0.0, -0.6) - s.camera.position);
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
-    s.camera.up = glm::cross(right, s.camera.forward);
+    aimCamera(s.camera, glm::dvec3(-0.3, 0.0, -0.6) - s.camera.position);
     s.vertices.clear();
     s.indices.clear();
     const auto quad = [&s](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-        const auto base = static_cast<uint32_t>(s.vertices.size());
-        const glm::vec3 n(0, 0, 1);
-        s.vertices.push_back({a, n, {0, 0}});
-        s.vertices.push_back({b, n, {1, 0}});
-        s.vertices.push_back({c, n, {1, 1}});
-        s.vertices.push_back({d, n, {0, 1}});
-        for (const uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) {
-            s.indices.push_back(base + i);
-        }
+        addQuadFacingZ(s, a, b, c, d);
     };
     const double span = (2.0 * bars - 1.0) * barWidth;
     const auto half = static_cast<float>(0.5 * span);

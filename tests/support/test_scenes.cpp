@@ -18,9 +18,7 @@ scene::Scene occluderScene(scene::LightType type, double side) {
     scene::Scene s;
     s.source = "occluderScene";
     s.camera.position = {2.5, 0.3, 1.2};
-    s.camera.forward = glm::normalize(glm::dvec3(0, 0, 0.5) - s.camera.position);
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
-    s.camera.up = glm::cross(right, s.camera.forward);
+    aimCamera(s.camera, glm::dvec3(0, 0, 0.5) - s.camera.position);
     s.camera.yfov = 0.9;
     s.camera.znear = 0.05;
     s.camera.zfar = 12.0;
@@ -61,6 +59,24 @@ scene::Scene emptyScene() {
     s.light.intensity = glm::dvec3(5.0);
     s.medium = scene::Medium{{1e-3, 1e-3, 1e-3}, {0, 0, 0}, 0.0};
     return s;
+}
+
+void addQuadFacingZ(scene::Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+    const auto base = static_cast<uint32_t>(scene.vertices.size());
+    const glm::vec3 n(0, 0, 1);
+    scene.vertices.push_back({a, n, {0, 0}});
+    scene.vertices.push_back({b, n, {1, 0}});
+    scene.vertices.push_back({c, n, {1, 1}});
+    scene.vertices.push_back({d, n, {0, 1}});
+    for (const uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) {
+        scene.indices.push_back(base + i);
+    }
+}
+
+void aimCamera(scene::Camera& camera, glm::dvec3 forward) {
+    camera.forward = glm::normalize(forward);
+    const glm::dvec3 right = glm::normalize(glm::cross(camera.forward, glm::dvec3(0, 0, 1)));
+    camera.up = glm::cross(right, camera.forward);
 }
 
 }  // namespace vs::test

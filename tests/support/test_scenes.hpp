@@ -15,6 +15,13 @@ scene::Scene occluderScene(scene::LightType type, double side = 1.0);
 /// -z; isotropic thin medium.
 scene::Scene emptyScene();
 
+/// Appends the quad a, b, c, d (counter-clockwise, uv (0,0) (1,0) (1,1) (0,1)) facing +z as
+/// two triangles; the caller sets Scene::draws.
+void addQuadFacingZ(scene::Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d);
+
+/// Points the camera along `forward` with +z as the world's up.
+void aimCamera(scene::Camera& camera, glm::dvec3 forward);
+
 /// Recomputes Scene::bounds from the vertices.
 void updateBounds(scene::Scene& scene);
 

@@ -49,9 +49,7 @@ struct Fixture {
 vs::scene::Scene facingScene(LightType type) {
     vs::scene::Scene s = vs::test::occluderScene(type);
     s.camera.position = {1.5, 0.3, -1.5};
-    s.camera.forward = glm::normalize(glm::dvec3(0.0, 0.0, 1.5) - s.camera.position);
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
-    s.camera.up = glm::cross(right, s.camera.forward);
+    vs::test::aimCamera(s.camera, glm::dvec3(0.0, 0.0, 1.5) - s.camera.position);
     return s;
 }
 
@@ -84,20 +82,11 @@ vs::scene::Scene grateScene(LightType type, View view) {
             s.light.direction = glm::normalize(glm::dvec3(0.4, 0.2, -1.0));
             break;
     }
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
-    s.camera.up = glm::cross(right, s.camera.forward);
+    vs::test::aimCamera(s.camera, s.camera.forward);
     s.vertices.clear();
     s.indices.clear();
     const auto quad = [&s](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-        const auto base = static_cast<uint32_t>(s.vertices.size());
-        const glm::vec3 n(0, 0, 1);
-        s.vertices.push_back({a, n, {0, 0}});
-        s.vertices.push_back({b, n, {1, 0}});
-        s.vertices.push_back({c, n, {1, 1}});
-        s.vertices.push_back({d, n, {0, 1}});
-        for (const uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) {
-            s.indices.push_back(base + i);
-        }
+        vs::test::addQuadFacingZ(s, a, b, c, d);
     };
     for (int bar = 0; bar < 6; ++bar) {
         const float x0 = -1.5f + 0.5f * float(bar);

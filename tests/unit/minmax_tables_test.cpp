@@ -29,10 +29,8 @@ vs::scene::Scene pointScene(double g, glm::dvec3 sigmaS = glm::dvec3(0.2),
 // tables cover beta from epipoleAngle up, where the forward peak of the phase function is.
 vs::scene::Scene facingScene(double g) {
     vs::scene::Scene s = pointScene(g);
-    s.camera.forward =
-        glm::normalize(s.light.position - s.camera.position + glm::dvec3(0.0, 0.0, -0.5));
-    const glm::dvec3 right = glm::normalize(glm::cross(s.camera.forward, glm::dvec3(0, 0, 1)));
-    s.camera.up = glm::cross(right, s.camera.forward);
+    vs::test::aimCamera(s.camera,
+                        s.light.position - s.camera.position + glm::dvec3(0.0, 0.0, -0.5));
     return s;
 }
 
