@@ -101,6 +101,25 @@ TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
     EXPECT_GT(c256, c1024);
 }
 
+// A medium whose sigma_t differs per channel needs one SVD per channel: the tables keep three
+// kernels (gpu_tables.hpp), on the plain tables of a point light and on a spot light's per-row
+// sums; no shipped scene has such a medium.
+TEST_F(Minmax, AColouredMediumKeepsAKernelPerChannel) {
+    for (const char* name : {"window_room.gltf", "colonnade.gltf"}) {
+        SCOPED_TRACE(name);
+        scene::Scene scene = shipped(name);
+        scene.medium->sigmaA = glm::dvec3(0.0, 0.05, 0.15);
+        render::Renderer renderer(context(), scene);
+        const FloatImage reference =
+            renderer.render(scatterSettings(render::Method::Reference, 64, 48)).image;
+        const render::FrameResult minmax =
+            renderer.render(scatterSettings(render::Method::Minmax, 64, 48));
+        EXPECT_EQ(countNonFinite(minmax.image), 0u);
+        // Per channel too: a wrong kernel in one channel is a third of the image's light.
+        EXPECT_LT(errorOf(minmax.image, reference), 0.02);
+    }
+}
+
 // --terms 0 on a textured spot light picks no more terms than its per-row sums can hold
 // (1024 slices x 3 coloured channels: one lane group of four terms), where it used to fail.
 TEST_F(Minmax, AutomaticTermsFitTheSpotLightsTables) {
