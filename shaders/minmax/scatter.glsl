@@ -79,11 +79,11 @@ float expm1f(float x) {
 }
 
 // A lit run [a, b] is added as + P(b) - P(a), edge by edge, into one accumulator per lane
-// group; B multiplies them once at the end. Every edge the walk meets is a column edge
-// (an integer), where P is one exact texel: one read per lane group, and a single place in the
-// loop that reads, so that pixels of one SIMD group crossing edges in different iterations
-// do not each pay for every other's reads. Only the ray's end, x_end, needs P between edges.
-// (Directional lights integrate each run in closed form instead: no tables.)
+// group; B multiplies them once at the end. Every edge the walk meets is a column edge (an
+// integer), where P is one exact texel, unless the table keeps every 4th edge (a spot
+// falloff's); only the ray's end, x_end, needs P between texels. The edges wait in a buffer
+// and are read outside the walk's loop (below). Directional lights integrate each run in
+// closed form instead: no tables.
 bool gOpen;  // a lit run is open
 #if defined(SCATTER_DIRECTIONAL)
 float gRunStart;
@@ -117,12 +117,16 @@ float laneRow(int c, int g) {
 
 // Constant trip counts, unrolled: every array index is then a constant, which keeps the
 // arrays in registers (a dynamic index makes lavapipe gather from memory, per lane).
-// Column edge x (or the ray's end): P between two texels.
+// Column edge x: one exact texel, or two in a strided table (the branch is uniform).
 void addEdge(float x, float sign) {
+    bool strided = mm.tree.w > 0.5 && mm.prefix.x > 1.5;
+    vec2 size = pSize();
     [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
         [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
             if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
-                gAcc[c * kMaxGroups + g] += sign * prefix(laneRow(c, g), x);
+                float y = laneRow(c, g);
+                vec4 p = strided ? prefix(y, x) : texel(pTable, x, y, size);
+                gAcc[c * kMaxGroups + g] += sign * p;
             }
         }
     }
