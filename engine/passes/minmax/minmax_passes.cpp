@@ -263,7 +263,8 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     tree[parity] = b.create("minmax-odd-levels", atlasDesc);
                 }
                 tree[parity] =
-                    b.writeColor(tree[parity], 0, first ? fg::LoadOp::Clear : fg::LoadOp::Load);
+                    // First use: nothing to keep (no texel outside a level's rectangle is read).
+                    b.writeColor(tree[parity], 0, first ? fg::LoadOp::DontCare : fg::LoadOp::Load);
                 const glm::vec4 sourceInfo(glm::vec2(atlas.origin[k - 1]),
                                            float(atlas.width[k - 1]), 0.0f);
                 const glm::vec4 targetInfo(glm::vec2(atlas.origin[k]), float(atlas.atlasWidth),
@@ -396,7 +397,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                 b.read(bTable, sampled);
                 b.read(prefix, sampled);
             }
-            scatter = b.writeColor(image, 0, fg::LoadOp::Clear);
+            scatter = b.writeColor(image, 0);  // the full-screen draw writes every pixel
             const bool directional = state.setup.directional;
             const bool oneGroup = state.gpuTables && state.gpuTables->groups == 1 &&
                                   state.gpuTables->sumChannels == 1;
