@@ -70,6 +70,19 @@ TEST(MinmaxTreeAtlas, RefusesATreeAboveTheTextureLimitNamingTheFlags) {
     }
 }
 
+// Lane group sum as the traversal forms it: the four lanes of texel (bColumn, bRow) of a packed
+// B table times those of texel (xColumn, xRow) of a packed P table.
+float packedLaneSum(const std::vector<float>& b, const std::vector<float>& x, uint32_t bWidth,
+                    uint32_t xWidth, uint32_t bColumn, uint32_t xColumn, uint32_t bRow,
+                    uint32_t xRow) {
+    float sum = 0.0f;
+    for (uint32_t lane = 0; lane < 4; ++lane) {
+        sum += b[(size_t{bRow} * bWidth + bColumn) * 4 + lane] *
+               x[(size_t{xRow} * xWidth + xColumn) * 4 + lane];
+    }
+    return sum;
+}
+
 // sum_i B_i(beta_k) P_i(edge j) per channel, from the CPU tables.
 glm::dvec3 cpuSum(const vs::minmax::ScatteringTables& t, uint32_t k, uint32_t j) {
     glm::dvec3 sum(0.0);
@@ -90,8 +103,7 @@ glm::dvec3 packedSum(const GpuTables& g, uint32_t k, uint32_t j) {
         for (uint32_t group = 0; group < g.groups; ++group) {
             const uint32_t row = channel * g.groups + group;
             const uint32_t bRow = (g.kernelChannels > 1 ? channel * g.groups : 0) + group;
-            sum[c] += vs::passes::packedLaneSum(g.b, g.p, g.betaTableSize, g.columns + 1, k, j,
-                                                bRow, row);
+            sum[c] += packedLaneSum(g.b, g.p, g.betaTableSize, g.columns + 1, k, j, bRow, row);
         }
         sum[c] *= g.scale[c];
     }

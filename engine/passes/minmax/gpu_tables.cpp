@@ -80,14 +80,4 @@ GpuTables packTables(const minmax::ScatteringTables& tables, bool colouredLight)
     return out;
 }
 
-float packedLaneSum(const std::vector<float>& b, const std::vector<float>& x, uint32_t bWidth,
-                    uint32_t xWidth, uint32_t bColumn, uint32_t xColumn, uint32_t bRow,
-                    uint32_t xRow) {
-    float sum = 0.0f;
-    for (uint32_t lane = 0; lane < 4; ++lane) {
-        sum += b[texel(bWidth, bColumn, bRow) + lane] * x[texel(xWidth, xColumn, xRow) + lane];
-    }
-    return sum;
-}
-
 }  // namespace vs::passes

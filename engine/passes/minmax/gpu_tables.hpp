@@ -37,10 +37,4 @@ struct GpuTables {
 /// `colouredLight`: T has colour (a projector texture), so the sums keep three channels.
 GpuTables packTables(const minmax::ScatteringTables& tables, bool colouredLight);
 
-/// The sum of lane group (c, g) of row `y` of a packed table with `width` texels a row,
-/// as the traversal forms it: sum over the four lanes of B * X. For tests and the docs.
-float packedLaneSum(const std::vector<float>& b, const std::vector<float>& x, uint32_t bWidth,
-                    uint32_t xWidth, uint32_t bColumn, uint32_t xColumn, uint32_t bRow,
-                    uint32_t xRow);
-
 }  // namespace vs::passes
