@@ -270,6 +270,18 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
     } else {
         bound = kPiD - s.betaMin;
     }
+    // A spot light: a light ray at gamma makes at least |gamma - psi| with the spot axis
+    // (psi: the axis's angle to the light -> eye direction; a triangle inequality on the
+    // sphere), so no light leaves the light beyond gamma = psi + outer cone. Columns past it
+    // would hold nothing: stopping there spends every column on the light (colonnade: 0.78 of
+    // a 2.3 rad range, 3x the resolution; the error falls with the column width).
+    if (scene.light.type == scene::LightType::Spot &&
+        glm::length(scene.light.position - camera.position) > 0.0) {
+        const glm::dvec3 axis = glm::normalize(scene.light.direction);
+        const double psi = std::atan2(glm::length(glm::cross(-s.l, axis)), glm::dot(-s.l, axis));
+        s.spotGammaLimit = psi + scene.light.outerConeAngle + kSpotGammaMargin;
+        bound = std::min(bound, s.spotGammaLimit);
+    }
     s.columnMax =
         std::max(std::min(best * 1.001, bound), 1e-9 * (s.directional ? camera.zfar : 1.0));
     s.columnWidth = s.columnMax / static_cast<double>(s.columns);

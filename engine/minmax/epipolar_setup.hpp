@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <glm/glm.hpp>
 
@@ -23,6 +24,8 @@ inline constexpr double kPiD = 3.141592653589793238463;
 /// The light distance D is kept at least this fraction of the scene scale (the larger of the
 /// geometry's diagonal and the camera's far plane): at D = 0 the epipolar frame is undefined.
 inline constexpr double kMinLightDistanceFraction = 1e-6;
+/// Radians past a spot light's outer cone that its columns still cover (float rounding).
+inline constexpr double kSpotGammaMargin = 1e-3;
 
 /// What a pixel's computations need of the frame; the GPU's uniforms are EpipolarFrame<float>.
 template <typename Real>
@@ -57,6 +60,9 @@ struct EpipolarSetup {
     /// gamma_max (point/spot) or h_max (directional): the largest end coordinate any pixel
     /// can have (far-plane length), so columns j cover [j, j+1) * columnWidth.
     double columnMax = 1.0;
+    /// Spot lights: no light ray beyond this gamma is in the cone (psi + outer cone angle +
+    /// kSpotGammaMargin), and columnMax stops there; infinite otherwise.
+    double spotGammaLimit = std::numeric_limits<double>::infinity();
     double columnWidth = 1.0;
     /// The longest camera ray: the far-plane distance of the corner pixels' rays.
     double farDistanceMax = 1.0;

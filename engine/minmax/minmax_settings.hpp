@@ -41,8 +41,8 @@ struct MinmaxSettings {
     /// the far plane: the eye next to a spot light lost 9% (README: "Near the epipole").
     /// 0 turns it off.
     double tailCells = 1.0;
-    uint32_t maxIterations = 512;  ///< traversal steps per pixel before the fallback march
-    uint32_t fallbackSteps = 64;   ///< steps of the march that finishes a bound-hit pixel
+    uint32_t maxIterations = 1024;  ///< traversal steps per pixel before the fallback march
+    uint32_t fallbackSteps = 64;    ///< steps of the march that finishes a bound-hit pixel
 };
 
 /// Throws vs::Error naming the command-line flag (or the field, when it has no flag) of the

@@ -127,13 +127,13 @@ TEST_F(Minmax, AutomaticTermsFitTheSpotLightsTables) {
     render::Renderer renderer(context(), scene);
     render::RenderSettings s = scatterSettings(render::Method::Minmax, 32, 24);
     s.minmax.terms = 0;
-    s.minmax.errorTarget = 1e-6;  // more than any cap allows
+    s.minmax.errorTarget = 1e-12;  // more than any cap allows
     const render::FrameResult frame = renderer.render(s);
     ASSERT_TRUE(frame.minmax.has_value());
     EXPECT_EQ(frame.minmax->terms, 4u);
     EXPECT_EQ(countNonFinite(frame.image), 0u);
-    s.minmax.slices = 256;  // 256 x 3 x 5 groups: room for 20, capped at 16
-    EXPECT_EQ(renderer.render(s).minmax->terms, 16u);
+    s.minmax.slices = 512;  // 512 x 3 x 2 groups: room for 8
+    EXPECT_EQ(renderer.render(s).minmax->terms, 8u);
 }
 
 TEST_F(Minmax, BoundHitsAreFinishedAndCounted) {

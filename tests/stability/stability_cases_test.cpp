@@ -409,8 +409,7 @@ const std::vector<StabilityCase>& cases() {
              .make = [](const Size&) { return denseGrateScene(LightType::Point, 160, 0.012); },
              .raymarchBound = 0.07,
              .why = kGrate,
-             .remedy = steps4096,
-             .boundHitsExpected = true});
+             .remedy = steps4096});
         // The directional map spans the whole 12 m floor: the 1 cm bars are about a texel.
         add({.name = "dense_grate_directional", .make = [](const Size&) {
                  return denseGrateScene(LightType::Directional, 160, 0.01);
