@@ -122,6 +122,11 @@ glm::dvec3 scatteringKernel(const scene::Scene& scene, double lightDistance, dou
     return m.sigmaS * scene.light.intensity * phase * glm::exp(-sigmaT * lightDistance * ratio);
 }
 
+bool sharesOneKernel(const scene::Scene& scene) {
+    const glm::dvec3 st = scene.medium.value_or(scene::Medium{}).sigmaT();
+    return st.x == st.y && st.y == st.z;
+}
+
 ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
                                       const MinmaxSettings& settings) {
     validateMinmaxSettings(settings);
@@ -170,7 +175,7 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
     }
 
     t.scale = scale;
-    t.sharedKernel = bySigma.size() == 1;
+    t.sharedKernel = sharesOneKernel(scene);  // bySigma holds one SVD exactly then
     t.sigmaTMax = std::max({sigmaT.x, sigmaT.y, sigmaT.z});
 
     // The number of terms, and the residual it leaves.

@@ -56,6 +56,10 @@ struct ScatteringTables {
     std::vector<float> gammaColumn;  ///< per-column integrals of Gamma_i
 };
 
+/// Whether one SVD serves all three channels: sigma_t is the same in each (exactly, as the
+/// tables key their SVDs by it). Known before the tables are made.
+bool sharesOneKernel(const scene::Scene& scene);
+
 /// Point and spot lights only (a directional light needs no tables: directional.hpp).
 ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
                                       const MinmaxSettings& settings);

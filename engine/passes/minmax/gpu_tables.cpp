@@ -35,7 +35,7 @@ GpuTables packTables(const minmax::ScatteringTables& tables, bool colouredLight)
     GpuTables out;
     out.groups = (tables.terms + 3) / 4;
     out.kernelChannels = tables.sharedKernel ? 1 : 3;
-    out.sumChannels = colouredLight ? 3 : out.kernelChannels;
+    out.sumChannels = sumChannelsFor(tables.sharedKernel, colouredLight);
     out.betaTableSize = tables.betaTableSize;
     out.columns = tables.columns;
     // B of each stored channel is normalised to a largest magnitude of 1 and its factor moves

@@ -34,6 +34,11 @@ struct GpuTables {
     std::vector<float> gammaColumn;  ///< RGBA32F, columns x (kernelChannels * groups)
 };
 
+/// The channels summed apart (`sumChannels` above).
+inline uint32_t sumChannelsFor(bool sharedKernel, bool colouredLight) {
+    return colouredLight || !sharedKernel ? 3 : 1;
+}
+
 /// `colouredLight`: T has colour (a projector texture), so the sums keep three channels.
 GpuTables packTables(const minmax::ScatteringTables& tables, bool colouredLight);
 

@@ -105,11 +105,9 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
         minmax::MinmaxSettings tableSettings = settings;
         if (state->textured) {
             // --terms 0 picks no more terms than the per-row sums can hold: slices x lane
-            // groups (four terms each, three channels with a coloured T or sigma_t)
-            // <= 4096 texels (gpu_tables.hpp).
-            const glm::dvec3 st = scene.medium ? scene.medium->sigmaT() : glm::dvec3(0.0);
-            const bool grey = st.x == st.y && st.y == st.z;
-            const uint32_t channels = scene.light.texture || !grey ? 3 : 1;
+            // groups (four terms each, per summed channel) <= 4096 texels (gpu_tables.hpp).
+            const uint32_t channels =
+                sumChannelsFor(minmax::sharesOneKernel(scene), scene.light.texture.has_value());
             const uint32_t groups = dx9::kMaxImageSide / std::max(1u, setup.slices * channels);
             tableSettings.automaticTermsCap = std::max(1u, 4 * groups);
         }
