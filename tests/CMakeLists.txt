@@ -96,6 +96,10 @@ set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}
 add_test(NAME lint.clang_format
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint.clang_format PROPERTIES LABELS unit)
+# The engine's layers include only downwards (the order is in the script).
+add_test(NAME lint.layers
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_layers.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(lint.layers PROPERTIES LABELS unit)
 
 # Stability suite (issue 5): the hard cases of algorithm.md section 11 on lavapipe with the
 # same validated fixture. Label `stability`: the table of cases; `stability-heavy`: the

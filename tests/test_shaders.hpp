@@ -3,7 +3,7 @@
 
 #include <span>
 
-#include "vk/shader_library.hpp"
+#include "core/shader_library.hpp"
 
 namespace vs {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "vk/shader_library.hpp"
+#include "core/shader_library.hpp"
 
 namespace vs::dx9 {
 

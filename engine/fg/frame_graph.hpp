@@ -24,6 +24,8 @@
 
 #include <vulkan/vulkan_core.h>
 
+#include "vk/image_types.hpp"
+
 namespace vs::fg {
 
 /// How a pass runs. Both forms of one logical pass declare the same outputs with the same
@@ -32,43 +34,12 @@ enum class PassForm { Fragment, Compute };
 
 const char* toString(PassForm form);
 
-struct ImageDesc {
-    uint32_t width = 1;
-    uint32_t height = 1;
-    VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
-    uint32_t mipLevels = 1;
-    uint32_t layers = 1;  ///< 6 with `cube` for a cube map
-    bool cube = false;
-
-    bool operator==(const ImageDesc&) const = default;
-};
-
-/// One use of an image by a pass: the pipeline stages that touch it, how, and in which layout.
-struct Access {
-    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 access = VK_ACCESS_2_NONE;
-    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    const char* name = "none";  ///< short label used in dumps, e.g. "sampled-fragment"
-
-    bool writes() const;
-    bool operator==(const Access& other) const {
-        return stage == other.stage && access == other.access && layout == other.layout;
-    }
-};
-
-/// The accesses passes normally need. Any other Access works too.
-namespace access {
-extern const Access kNone;             ///< nothing yet (an image whose content is undefined)
-extern const Access kSampledFragment;  ///< textureLod in a fragment shader
-extern const Access kSampledVertex;    ///< textureLod in a vertex shader
-extern const Access kSampledCompute;   ///< texture sampling in a compute shader
-extern const Access kColorAttachment;  ///< render target of a fragment pass
-extern const Access kDepthAttachment;  ///< depth test and write of a raster pass
-extern const Access kStorageWriteCompute;
-extern const Access kStorageReadCompute;
-extern const Access kTransferSrc;
-extern const Access kTransferDst;
-}  // namespace access
+// The image vocabulary (descriptions, accesses, physical images) is the Vulkan layer's: the
+// graph plans with it and needs no device.
+using ImageDesc = vk::ImageDesc;
+using Access = vk::Access;
+using PhysicalImage = vk::PhysicalImage;
+namespace access = vk::access;
 
 /// A versioned reference to an image of the graph. Version 0 is the image as created or
 /// imported; each write produces the next version.
@@ -94,19 +65,6 @@ struct Attachment {
     bool depth = false;
     uint32_t level = 0;  ///< mip level rendered into
     uint32_t layer = 0;  ///< array layer (cube face) rendered into
-};
-
-/// The Vulkan objects behind one image, as the backend provides them.
-struct PhysicalImage {
-    VkImage image = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;  ///< whole image (all levels and layers)
-    ImageDesc desc;
-    /// 2D views of single subresources, index level * layers + layer (for rendering into a
-    /// mip level or a cube face); empty when the image has one level and one layer.
-    std::vector<VkImageView> subresourceViews;
-    VkImageView subresourceView(uint32_t level, uint32_t layer) const {
-        return subresourceViews.empty() ? view : subresourceViews[level * desc.layers + layer];
-    }
 };
 
 class PassBuilder;

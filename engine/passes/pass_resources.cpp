@@ -2,8 +2,9 @@
 
 namespace vs::passes {
 
-ShadowVariant shadowVariantFor(const scene::Scene& scene) {
-    if (!scene.hasGeometry()) {
+ShadowVariant shadowVariantFor(const PassResources& resources) {
+    const scene::Scene& scene = resources.scene;
+    if (!resources.shadowed) {
         return ShadowVariant::None;
     }
     if (scene.light.type == scene::LightType::Point) {

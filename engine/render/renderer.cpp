@@ -5,20 +5,20 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "effect/volumetrics.hpp"
+#include "fg/vulkan_backend.hpp"
 #include "passes/camera/camera_pass.hpp"
 #include "passes/composite/composite_pass.hpp"
+#include "passes/gpu_scene.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "passes/tonemap/tonemap_pass.hpp"
 #include "render/frame_uniforms.hpp"
-#include "render/gpu_scene.hpp"
 #include "render/reference_frame.hpp"
 #include "scene/light_projection.hpp"
 #include "vk/buffer.hpp"
 #include "vk/context.hpp"
-#include "vk/graph_backend.hpp"
 #include "vk/image.hpp"
 #include "vk/pipeline_library.hpp"
-#include "volumetrics.hpp"
 
 namespace vs::render {
 
@@ -68,12 +68,15 @@ struct Renderer::Impl {
           linear(c, true),
           frameBuffer(c, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
           pool(c),
-          resources{pipelines,
-                    nearest.handle(),
-                    linear.handle(),
-                    frameBuffer.handle(),
-                    sizeof(FrameUniforms),
-                    gpuScene} {}
+          resources{.pipelines = pipelines,
+                    .nearest = nearest.handle(),
+                    .linear = linear.handle(),
+                    .frameUniforms = frameBuffer.handle(),
+                    .frameUniformBytes = sizeof(FrameUniforms),
+                    .scene = s,
+                    .shadowed = s.hasGeometry(),
+                    .lightTexture = gpuScene.lightTexture(),
+                    .geometry = &gpuScene} {}
 
     /// Images the frame writes that the caller reads back afterwards.
     struct Outputs {
@@ -199,12 +202,12 @@ struct Renderer::Impl {
     vk::Context& context;
     const scene::Scene& scene;
     scene::LightProjection projection;
-    GpuScene gpuScene;
+    passes::GpuScene gpuScene;
     vk::PipelineLibrary pipelines;
     vk::Sampler nearest;
     vk::Sampler linear;
     vk::Buffer frameBuffer;
-    vk::TransientPool pool;
+    fg::TransientPool pool;
     passes::PassResources resources;
     std::unique_ptr<passes::MinmaxFrameState> minmax;  ///< the current frame's, if minmax
 };
@@ -247,7 +250,7 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     std::vector<std::vector<vk::PassTime>> frames;
     const uint32_t runs = timedFrames == 0 ? 1 : timedFrames + 1;
     for (uint32_t run = 0; run < runs; ++run) {
-        std::vector<vk::PassTime> times = vk::runGraph(impl.context, graph, impl.pool);
+        std::vector<vk::PassTime> times = fg::runGraph(impl.context, graph, impl.pool);
         // The first run of a timed series pays for pipeline JIT compilation: skip it.
         if (timedFrames == 0 || run > 0) {
             frames.push_back(std::move(times));

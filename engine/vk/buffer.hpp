@@ -24,6 +24,7 @@ public:
 
 private:
     VkDevice device_;
+    const VkAllocationCallbacks* allocator_;  ///< the context's (a host's callbacks)
     VkBuffer buffer_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkDeviceSize size_;

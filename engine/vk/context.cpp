@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "vk/check.hpp"
+#include "vk/device_requirements.hpp"
 
 namespace vs::vk {
 
@@ -90,15 +91,45 @@ Context::Context(const ContextOptions& options) {
     }
 }
 
+Context::Context(const HostDevice& host)
+    : hostOwned_(true),
+      allocator_(host.allocator),
+      instance_(host.instance),
+      physicalDevice_(host.physicalDevice),
+      device_(host.device),
+      queue_(host.queue),
+      queueFamily_(host.queueFamily) {
+    if (instance_ == VK_NULL_HANDLE || physicalDevice_ == VK_NULL_HANDLE ||
+        device_ == VK_NULL_HANDLE || queue_ == VK_NULL_HANDLE) {
+        fail("HostDevice: instance, physicalDevice, device and queue must all be set");
+    }
+    checkDevice(physicalDevice_,
+                {.extensions = host.enabledExtensions, .featureChain = host.enabledFeatures});
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &driver;
+    vkGetPhysicalDeviceProperties2(physicalDevice_, &props);
+    properties_ = props.properties;
+    driverId_ = driver.driverID;
+    loadDeviceFunctions();
+}
+
 Context::~Context() {
     release();
 }
 
 void Context::release() {
+    if (device_ != VK_NULL_HANDLE && commandPool_ != VK_NULL_HANDLE) {
+        vkDeviceWaitIdle(device_);
+        vkDestroyCommandPool(device_, commandPool_, allocator_);
+        commandPool_ = VK_NULL_HANDLE;
+    }
+    if (hostOwned_) {
+        return;  // the instance and device are the host's
+    }
     if (device_ != VK_NULL_HANDLE) {
         vkDeviceWaitIdle(device_);
-        vkDestroyCommandPool(device_, commandPool_, nullptr);
-        vkDestroyDevice(device_, nullptr);
+        vkDestroyDevice(device_, allocator_);
         device_ = VK_NULL_HANDLE;
     }
     if (messenger_ != VK_NULL_HANDLE) {
@@ -223,10 +254,11 @@ void Context::pickPhysicalDevice(const std::string& wanted) {
     physicalDevice_ = devices[chosen];
     driverId_ = drivers[chosen];
     vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
-    if (properties_.apiVersion < VK_API_VERSION_1_3) {
-        fail("device '{}' supports Vulkan {}.{}; volshadow needs 1.3", names[chosen],
+    if (properties_.apiVersion < kRequiredApiVersion) {
+        fail("device '{}' supports Vulkan {}.{}; volshadow needs {}.{}", names[chosen],
              VK_API_VERSION_MAJOR(properties_.apiVersion),
-             VK_API_VERSION_MINOR(properties_.apiVersion));
+             VK_API_VERSION_MINOR(properties_.apiVersion),
+             VK_API_VERSION_MAJOR(kRequiredApiVersion), VK_API_VERSION_MINOR(kRequiredApiVersion));
     }
 }
 
@@ -254,39 +286,25 @@ void Context::createDevice() {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    VkPhysicalDeviceVulkan13Features features13{
-        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    features13.synchronization2 = VK_TRUE;
-    features13.dynamicRendering = VK_TRUE;
-    // glslang 12 emits LocalSizeId for compute shaders under vulkan1.3 (notes/platform.md).
-    features13.maintenance4 = VK_TRUE;
-    VkPhysicalDeviceVulkan12Features features12{
-        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-    features12.hostQueryReset = VK_TRUE;
-    features12.pNext = &features13;
-    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    features.pNext = &features12;
-
-    const std::array<const char*, 1> extensions{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    const RequiredFeatureChain features;
+    const std::span<const char* const> extensions = requiredDeviceExtensions();
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    info.pNext = &features;
+    info.pNext = &features.features;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
+    VK_CHECK(vkCreateDevice(physicalDevice_, &info, allocator_, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    loadDeviceFunctions();
+}
 
+void Context::loadDeviceFunctions() {
     cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
         vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
     if (cmdPushDescriptorSet == nullptr) {
         fail("device '{}' lacks {}", properties_.deviceName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
     }
-
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-    poolInfo.queueFamilyIndex = queueFamily_;
-    VK_CHECK(vkCreateCommandPool(device_, &poolInfo, nullptr, &commandPool_));
 }
 
 uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
@@ -303,6 +321,13 @@ uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) 
 }
 
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+    if (commandPool_ == VK_NULL_HANDLE) {
+        // Made on first use: a host's device gets no pool unless a tool path needs one.
+        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+        poolInfo.queueFamilyIndex = queueFamily_;
+        VK_CHECK(vkCreateCommandPool(device_, &poolInfo, allocator_, &commandPool_));
+    }
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = commandPool_;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;

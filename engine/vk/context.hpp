@@ -1,5 +1,6 @@
 #pragma once
-// The Vulkan instance, device and queue volshadow renders with.
+// The Vulkan instance, device and queue volshadow renders with: its own (volshadow's tools and
+// tests), or a host engine's (HostDevice), of which it creates and destroys nothing.
 //
 // By default the device is Mesa's lavapipe (the CPU rasteriser every CI machine has);
 // ContextOptions::device, or the environment variable VOLSHADOW_DEVICE, picks another by
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,25 @@ private:
     std::vector<std::string> messages_;
 };
 
+/// A host engine's Vulkan objects. The host keeps owning them; `enabled` is what it enabled at
+/// vkCreateDevice, checked against vk/device_requirements.hpp.
+struct HostDevice {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE;  ///< graphics + compute; volshadow's frames never submit
+    uint32_t queueFamily = 0;
+    const VkAllocationCallbacks* allocator = nullptr;  ///< used for every object volshadow makes
+    std::span<const char* const> enabledExtensions;
+    const void* enabledFeatures = nullptr;  ///< VkDeviceCreateInfo::pNext
+};
+
 class Context {
 public:
     explicit Context(const ContextOptions& options = {});
+    /// Adopts a host's device after checking it has what volshadow needs (throws vs::Error
+    /// naming what is missing). Validation, if any, is the host's.
+    explicit Context(const HostDevice& host);
     ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
@@ -51,13 +69,18 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     VkDriverId driverId() const { return driverId_; }
     bool validationEnabled() const { return validate_; }
+    /// Whether the instance and device are the host's (HostDevice) rather than volshadow's.
+    bool hostOwned() const { return hostOwned_; }
+    /// Host allocation callbacks for every object created on this device (null: the driver's).
+    const VkAllocationCallbacks* allocator() const { return allocator_; }
     const ValidationLog& validationLog() const { return log_; }
     ValidationLog& validationLog() { return log_; }
 
     /// A memory type with `required` properties among `typeBits`; throws if none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
 
-    /// Records commands with `record`, submits them and waits for the queue to finish.
+    /// Records commands with `record`, submits them and waits for the queue to finish. The
+    /// tools' readbacks and one-off uploads use it; no per-frame path of the library does.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
     /// vkCmdPushDescriptorSetKHR (an extension entry point, loaded at device creation).
@@ -67,9 +90,12 @@ private:
     void createInstance();
     void pickPhysicalDevice(const std::string& wanted);
     void createDevice();
+    void loadDeviceFunctions();
     void release();
 
     bool validate_ = false;
+    bool hostOwned_ = false;
+    const VkAllocationCallbacks* allocator_ = nullptr;
     ValidationLog log_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -8,16 +8,17 @@ namespace vs::vk {
 
 GpuTimer::GpuTimer(Context& context, uint32_t maxPasses)
     : device_(context.device()),
+      allocator_(context.allocator()),
       periodNs_(context.properties().limits.timestampPeriod),
       capacity_(maxPasses) {
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
     info.queryCount = 2 * maxPasses;
-    VK_CHECK(vkCreateQueryPool(device_, &info, nullptr, &pool_));
+    VK_CHECK(vkCreateQueryPool(device_, &info, allocator_, &pool_));
 }
 
 GpuTimer::~GpuTimer() {
-    vkDestroyQueryPool(device_, pool_, nullptr);
+    vkDestroyQueryPool(device_, pool_, allocator_);
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd) {

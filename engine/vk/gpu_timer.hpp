@@ -33,6 +33,7 @@ public:
 
 private:
     VkDevice device_;
+    const VkAllocationCallbacks* allocator_;  ///< the context's (a host's callbacks)
     VkQueryPool pool_ = VK_NULL_HANDLE;
     double periodNs_;
     uint32_t capacity_;

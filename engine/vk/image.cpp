@@ -44,8 +44,8 @@ VkImageAspectFlags aspectOf(VkFormat format) {
     }
 }
 
-Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usage)
-    : device_(context.device()), desc_(desc), usage_(usage) {
+Image::Image(Context& context, const ImageDesc& desc, VkImageUsageFlags usage)
+    : device_(context.device()), allocator_(context.allocator()), desc_(desc), usage_(usage) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.flags = desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     info.imageType = VK_IMAGE_TYPE_2D;
@@ -58,7 +58,7 @@ Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usag
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+    VK_CHECK(vkCreateImage(device_, &info, allocator_, &image_));
 
     try {
         VkMemoryRequirements requirements{};
@@ -67,7 +67,7 @@ Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usag
         alloc.allocationSize = requirements.size;
         alloc.memoryTypeIndex =
             context.memoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+        VK_CHECK(vkAllocateMemory(device_, &alloc, allocator_, &memory_));
         VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
         const VkImageViewType type = desc.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
                                      : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
@@ -84,22 +84,22 @@ Image::Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usag
         }
     } catch (...) {
         for (VkImageView view : levelViews_) {
-            vkDestroyImageView(device_, view, nullptr);
+            vkDestroyImageView(device_, view, allocator_);
         }
-        vkDestroyImageView(device_, view_, nullptr);
-        vkDestroyImage(device_, image_, nullptr);
-        vkFreeMemory(device_, memory_, nullptr);
+        vkDestroyImageView(device_, view_, allocator_);
+        vkDestroyImage(device_, image_, allocator_);
+        vkFreeMemory(device_, memory_, allocator_);
         throw;
     }
 }
 
 Image::~Image() {
     for (VkImageView view : levelViews_) {
-        vkDestroyImageView(device_, view, nullptr);
+        vkDestroyImageView(device_, view, allocator_);
     }
-    vkDestroyImageView(device_, view_, nullptr);
-    vkDestroyImage(device_, image_, nullptr);
-    vkFreeMemory(device_, memory_, nullptr);
+    vkDestroyImageView(device_, view_, allocator_);
+    vkDestroyImage(device_, image_, allocator_);
+    vkFreeMemory(device_, memory_, allocator_);
 }
 
 VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t levels, uint32_t layer,
@@ -110,7 +110,7 @@ VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t level
     info.format = desc_.format;
     info.subresourceRange = {aspectOf(desc_.format), level, levels, layer, layers};
     VkImageView view = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(device_, &info, nullptr, &view));
+    VK_CHECK(vkCreateImageView(device_, &info, allocator_, &view));
     return view;
 }
 
@@ -125,7 +125,7 @@ VkImageView Image::levelView(uint32_t level, uint32_t layer) const {
 
 namespace {
 
-VkImageMemoryBarrier2 barrierFor(const Image& image, const fg::Access& src, const fg::Access& dst) {
+VkImageMemoryBarrier2 barrierFor(const Image& image, const Access& src, const Access& dst) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = src.stage;
     barrier.srcAccessMask = src.access;
@@ -148,7 +148,7 @@ void pipelineBarrier(VkCommandBuffer cmd, const VkImageMemoryBarrier2& barrier) 
     vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
-VkDeviceSize levelBytes(const fg::ImageDesc& desc, uint32_t level) {
+VkDeviceSize levelBytes(const ImageDesc& desc, uint32_t level) {
     const uint32_t w = std::max(1u, desc.width >> level);
     const uint32_t h = std::max(1u, desc.height >> level);
     return static_cast<VkDeviceSize>(w) * h * texelSize(desc.format);
@@ -157,8 +157,8 @@ VkDeviceSize levelBytes(const fg::ImageDesc& desc, uint32_t level) {
 }  // namespace
 
 void uploadImage(Context& context, Image& image, std::span<const std::byte> texels,
-                 const fg::Access& after) {
-    const fg::ImageDesc& desc = image.desc();
+                 const Access& after) {
+    const ImageDesc& desc = image.desc();
     const VkDeviceSize bytes = levelBytes(desc, 0);
     if (texels.size() != bytes) {
         fail("uploadImage: {} bytes given for a {}x{} image of {} bytes per texel ({} bytes)",
@@ -167,23 +167,23 @@ void uploadImage(Context& context, Image& image, std::span<const std::byte> texe
     Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     std::memcpy(staging.mapped(), texels.data(), texels.size());
     context.submitAndWait([&](VkCommandBuffer cmd) {
-        pipelineBarrier(cmd, barrierFor(image, fg::access::kNone, fg::access::kTransferDst));
+        pipelineBarrier(cmd, barrierFor(image, access::kNone, access::kTransferDst));
         VkBufferImageCopy region{};
         region.imageSubresource = {aspectOf(desc.format), 0, 0, 1};
         region.imageExtent = {desc.width, desc.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(),
                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        pipelineBarrier(cmd, barrierFor(image, fg::access::kTransferDst, after));
+        pipelineBarrier(cmd, barrierFor(image, access::kTransferDst, after));
     });
 }
 
-std::vector<std::byte> readbackImage(Context& context, const Image& image,
-                                     const fg::Access& current, uint32_t level, uint32_t layer) {
-    const fg::ImageDesc& desc = image.desc();
+std::vector<std::byte> readbackImage(Context& context, const Image& image, const Access& current,
+                                     uint32_t level, uint32_t layer) {
+    const ImageDesc& desc = image.desc();
     const VkDeviceSize bytes = levelBytes(desc, level);
     Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     context.submitAndWait([&](VkCommandBuffer cmd) {
-        pipelineBarrier(cmd, barrierFor(image, current, fg::access::kTransferSrc));
+        pipelineBarrier(cmd, barrierFor(image, current, access::kTransferSrc));
         VkBufferImageCopy region{};
         region.imageSubresource = {aspectOf(desc.format), level, layer, 1};
         region.imageExtent = {std::max(1u, desc.width >> level), std::max(1u, desc.height >> level),
@@ -191,18 +191,18 @@ std::vector<std::byte> readbackImage(Context& context, const Image& image,
         vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                staging.handle(), 1, &region);
         // Back to where the caller had it, so the next frame's plan still holds.
-        fg::Access restore = current;
+        Access restore = current;
         if (restore.layout == VK_IMAGE_LAYOUT_UNDEFINED) {
-            restore = fg::access::kTransferSrc;
+            restore = access::kTransferSrc;
         }
-        pipelineBarrier(cmd, barrierFor(image, fg::access::kTransferSrc, restore));
+        pipelineBarrier(cmd, barrierFor(image, access::kTransferSrc, restore));
     });
     std::vector<std::byte> out(bytes);
     std::memcpy(out.data(), staging.mapped(), bytes);
     return out;
 }
 
-std::vector<float> readbackFloats(Context& context, const Image& image, const fg::Access& current,
+std::vector<float> readbackFloats(Context& context, const Image& image, const Access& current,
                                   uint32_t level, uint32_t layer) {
     const VkFormat format = image.desc().format;
     if (format != VK_FORMAT_R32_SFLOAT && format != VK_FORMAT_R32G32_SFLOAT &&

@@ -7,7 +7,7 @@
 
 #include <vulkan/vulkan_core.h>
 
-#include "fg/frame_graph.hpp"
+#include "vk/image_types.hpp"
 
 namespace vs::vk {
 
@@ -19,7 +19,7 @@ VkImageAspectFlags aspectOf(VkFormat format);
 
 class Image {
 public:
-    Image(Context& context, const fg::ImageDesc& desc, VkImageUsageFlags usage);
+    Image(Context& context, const ImageDesc& desc, VkImageUsageFlags usage);
     ~Image();
     Image(const Image&) = delete;
     Image& operator=(const Image&) = delete;
@@ -29,16 +29,17 @@ public:
     VkImageView view() const { return view_; }
     /// A 2D view of one level and layer, for rendering into it; owned by the image.
     VkImageView levelView(uint32_t level, uint32_t layer = 0) const;
-    const fg::ImageDesc& desc() const { return desc_; }
+    const ImageDesc& desc() const { return desc_; }
     VkImageUsageFlags usage() const { return usage_; }
-    fg::PhysicalImage physical() const { return {image_, view_, desc_, levelViews_}; }
+    PhysicalImage physical() const { return {image_, view_, desc_, levelViews_}; }
 
 private:
     VkImageView makeView(VkImageViewType type, uint32_t level, uint32_t levels, uint32_t layer,
                          uint32_t layers);
 
     VkDevice device_;
-    fg::ImageDesc desc_;
+    const VkAllocationCallbacks* allocator_;  ///< the context's (a host's callbacks)
+    ImageDesc desc_;
     VkImageUsageFlags usage_;
     VkImage image_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
@@ -49,16 +50,15 @@ private:
 /// Copies tightly packed texels of level 0, layer 0 into `image`, which must have been
 /// created with TRANSFER_DST usage; leaves it in `after` (with the matching barrier).
 void uploadImage(Context& context, Image& image, std::span<const std::byte> texels,
-                 const fg::Access& after);
+                 const Access& after);
 
 /// Reads level `level`, layer `layer` of `image` back, tightly packed. `current` is the state
 /// the image is in (its layout and last access); the image returns to that state.
-std::vector<std::byte> readbackImage(Context& context, const Image& image,
-                                     const fg::Access& current, uint32_t level = 0,
-                                     uint32_t layer = 0);
+std::vector<std::byte> readbackImage(Context& context, const Image& image, const Access& current,
+                                     uint32_t level = 0, uint32_t layer = 0);
 
 /// readbackImage for 32-bit float formats, as floats.
-std::vector<float> readbackFloats(Context& context, const Image& image, const fg::Access& current,
+std::vector<float> readbackFloats(Context& context, const Image& image, const Access& current,
                                   uint32_t level = 0, uint32_t layer = 0);
 
 }  // namespace vs::vk

@@ -4,9 +4,9 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/shader_library.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
-#include "vk/shader_library.hpp"
 
 namespace vs::vk {
 
@@ -58,20 +58,22 @@ namespace {
 
 class ShaderModule {
 public:
-    ShaderModule(VkDevice device, const std::string& name) : device_(device) {
+    ShaderModule(const Context& context, const std::string& name)
+        : device_(context.device()), allocator_(context.allocator()) {
         const ShaderBinary& binary = engineShader(name);
         VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         info.codeSize = binary.code.size_bytes();
         info.pCode = binary.code.data();
-        VK_CHECK(vkCreateShaderModule(device_, &info, nullptr, &module_));
+        VK_CHECK(vkCreateShaderModule(device_, &info, allocator_, &module_));
     }
-    ~ShaderModule() { vkDestroyShaderModule(device_, module_, nullptr); }
+    ~ShaderModule() { vkDestroyShaderModule(device_, module_, allocator_); }
     ShaderModule(const ShaderModule&) = delete;
     ShaderModule& operator=(const ShaderModule&) = delete;
     VkShaderModule handle() const { return module_; }
 
 private:
     VkDevice device_;
+    const VkAllocationCallbacks* allocator_;
     VkShaderModule module_ = VK_NULL_HANDLE;
 };
 
@@ -100,7 +102,8 @@ void Pipeline::createLayout(const std::vector<Binding>& bindings, uint32_t pushB
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = static_cast<uint32_t>(layoutBindings.size());
     setInfo.pBindings = layoutBindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(context_.device(), &setInfo, nullptr, &setLayout_));
+    VK_CHECK(vkCreateDescriptorSetLayout(context_.device(), &setInfo, context_.allocator(),
+                                         &setLayout_));
 
     pushStages_ = pushStages;
     VkPushConstantRange range{pushStages, 0, pushBytes};
@@ -109,7 +112,8 @@ void Pipeline::createLayout(const std::vector<Binding>& bindings, uint32_t pushB
     layoutInfo.pSetLayouts = &setLayout_;
     layoutInfo.pushConstantRangeCount = pushBytes > 0 ? 1 : 0;
     layoutInfo.pPushConstantRanges = &range;
-    VK_CHECK(vkCreatePipelineLayout(context_.device(), &layoutInfo, nullptr, &layout_));
+    VK_CHECK(
+        vkCreatePipelineLayout(context_.device(), &layoutInfo, context_.allocator(), &layout_));
 }
 
 Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
@@ -120,12 +124,12 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
     createLayout(desc.bindings, desc.pushConstantBytes,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
 
-    const ShaderModule vertex(context.device(), desc.vertexShader);
+    const ShaderModule vertex(context, desc.vertexShader);
     std::vector<VkPipelineShaderStageCreateInfo> stages{
         stageInfo(VK_SHADER_STAGE_VERTEX_BIT, vertex.handle())};
     std::optional<ShaderModule> fragment;
     if (!desc.fragmentShader.empty()) {
-        fragment.emplace(context.device(), desc.fragmentShader);
+        fragment.emplace(context, desc.fragmentShader);
         stages.push_back(stageInfo(VK_SHADER_STAGE_FRAGMENT_BIT, fragment->handle()));
     }
 
@@ -193,25 +197,25 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
     info.layout = layout_;
-    VK_CHECK(
-        vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info,
+                                       context.allocator(), &pipeline_));
 }
 
 Pipeline::Pipeline(Context& context, const ComputePipelineDesc& desc)
     : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_COMPUTE) {
     createLayout(desc.bindings, desc.pushConstantBytes, VK_SHADER_STAGE_COMPUTE_BIT);
-    const ShaderModule module(context.device(), desc.shader);
+    const ShaderModule module(context, desc.shader);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module.handle());
     info.layout = layout_;
-    VK_CHECK(
-        vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
+    VK_CHECK(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info,
+                                      context.allocator(), &pipeline_));
 }
 
 Pipeline::~Pipeline() {
-    vkDestroyPipeline(context_.device(), pipeline_, nullptr);
-    vkDestroyPipelineLayout(context_.device(), layout_, nullptr);
-    vkDestroyDescriptorSetLayout(context_.device(), setLayout_, nullptr);
+    vkDestroyPipeline(context_.device(), pipeline_, context_.allocator());
+    vkDestroyPipelineLayout(context_.device(), layout_, context_.allocator());
+    vkDestroyDescriptorSetLayout(context_.device(), setLayout_, context_.allocator());
 }
 
 void Pipeline::bind(VkCommandBuffer cmd) const {
@@ -228,7 +232,8 @@ void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t byt
     vkCmdPushConstants(cmd, layout_, pushStages_, 0, bytes, data);
 }
 
-Sampler::Sampler(Context& context, bool linear) : device_(context.device()) {
+Sampler::Sampler(Context& context, bool linear)
+    : device_(context.device()), allocator_(context.allocator()) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
     info.minFilter = info.magFilter;
@@ -237,11 +242,11 @@ Sampler::Sampler(Context& context, bool linear) : device_(context.device()) {
     info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.maxLod = VK_LOD_CLAMP_NONE;
-    VK_CHECK(vkCreateSampler(device_, &info, nullptr, &sampler_));
+    VK_CHECK(vkCreateSampler(device_, &info, allocator_, &sampler_));
 }
 
 Sampler::~Sampler() {
-    vkDestroySampler(device_, sampler_, nullptr);
+    vkDestroySampler(device_, sampler_, allocator_);
 }
 
 }  // namespace vs::vk

@@ -102,6 +102,7 @@ public:
 
 private:
     VkDevice device_;
+    const VkAllocationCallbacks* allocator_;
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
 

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "fg/frame_graph.hpp"
+#include "fg/vulkan_backend.hpp"
 #include "gpu/gpu_fixture.hpp"
 #include "passes/demo/demo_passes.hpp"
-#include "vk/graph_backend.hpp"
 #include "vk/image.hpp"
 
 namespace vs::test {
@@ -34,8 +34,8 @@ std::vector<float> renderDemo(vk::Context& context, passes::DemoPasses& demo, fg
     if (dump != nullptr) {
         *dump = graph.dumpText();
     }
-    vk::TransientPool pool(context);
-    const std::vector<vk::PassTime> times = vk::runGraph(context, graph, pool);
+    fg::TransientPool pool(context);
+    const std::vector<vk::PassTime> times = fg::runGraph(context, graph, pool);
     EXPECT_EQ(times.size(), 3u);
     return vk::readbackFloats(context, output, fg::access::kTransferSrc);
 }

@@ -5,12 +5,12 @@
 
 #include <cmath>
 
+#include "fg/vulkan_backend.hpp"
 #include "gpu/gpu_fixture.hpp"
+#include "passes/gpu_scene.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
-#include "render/gpu_scene.hpp"
 #include "scene/light_projection.hpp"
 #include "support/test_scenes.hpp"
-#include "vk/graph_backend.hpp"
 #include "vk/pipeline_library.hpp"
 
 namespace vs::test {
@@ -20,13 +20,19 @@ class ShadowMap : public GpuTest, public ::testing::WithParamInterface<scene::Li
 
 std::vector<float> renderShadowMap(vk::Context& context, const scene::Scene& s,
                                    const scene::LightProjection& projection, uint32_t size) {
-    render::GpuScene gpu(context, s);
+    passes::GpuScene gpu(context, s);
     vk::PipelineLibrary pipelines(context);
     vk::Sampler nearest(context, false);
     vk::Sampler linear(context, true);
     vk::Buffer unused(context, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    const passes::PassResources resources{
-        pipelines, nearest.handle(), linear.handle(), unused.handle(), 256, gpu};
+    const passes::PassResources resources{.pipelines = pipelines,
+                                          .nearest = nearest.handle(),
+                                          .linear = linear.handle(),
+                                          .frameUniforms = unused.handle(),
+                                          .frameUniformBytes = 256,
+                                          .scene = s,
+                                          .shadowed = s.hasGeometry(),
+                                          .geometry = &gpu};
     vk::Image map(context, passes::shadowMapDesc(projection, size),
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -35,8 +41,8 @@ std::vector<float> renderShadowMap(vk::Context& context, const scene::Scene& s,
                                                      fg::access::kNone, fg::access::kTransferSrc);
     (void)passes::addShadowMapPasses(graph, resources, projection, size, target);
     graph.compile();
-    vk::TransientPool pool(context);
-    const std::vector<vk::PassTime> times = vk::runGraph(context, graph, pool);
+    fg::TransientPool pool(context);
+    const std::vector<vk::PassTime> times = fg::runGraph(context, graph, pool);
     EXPECT_EQ(times.size(), projection.faces);
     std::vector<float> texels;
     for (uint32_t face = 0; face < projection.faces; ++face) {

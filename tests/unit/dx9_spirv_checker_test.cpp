@@ -16,9 +16,9 @@
 #include <spirv-tools/libspirv.h>
 
 #include "core/error.hpp"
+#include "core/shader_library.hpp"
 #include "dx9/spirv_checker.hpp"
 #include "test_shaders.hpp"
-#include "vk/shader_library.hpp"
 
 namespace vs::dx9 {
 namespace {

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "core/shader_library.hpp"
 #include "dx9/spirv_checker.hpp"
-#include "vk/shader_library.hpp"
 
 namespace vs::cli {
 

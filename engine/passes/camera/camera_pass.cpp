@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "passes/gpu_scene.hpp"
 #include "vk/pipeline.hpp"
 
 namespace vs::passes {
@@ -53,14 +54,14 @@ CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resource
         if (shadowMap.valid()) {
             builder.read(shadowMap, fg::access::kSampledFragment);
         }
-        const ShadowVariant variant = shadowVariantFor(resources.gpuScene.scene());
+        const ShadowVariant variant = shadowVariantFor(resources);
         return [&resources, shadowMap, variant](fg::PassContext& ctx) {
-            const render::GpuScene& gpu = resources.gpuScene;
-            if (!gpu.hasGeometry()) {
+            if (resources.geometry == nullptr || !resources.geometry->hasGeometry()) {
                 return;  // the clears are the whole image: sky everywhere
             }
             const vk::Pipeline& pipeline = resources.pipelines.graphics(pipelineDesc(variant));
             VkCommandBuffer cmd = ctx.commandBuffer();
+            const GpuScene& gpu = *resources.geometry;
             pipeline.bind(cmd);
             const VkBuffer vertices = gpu.vertexBuffer();
             const VkDeviceSize offset = 0;
@@ -74,7 +75,7 @@ CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resource
                     writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
                 }
                 if (variant == ShadowVariant::Map2DTextured) {
-                    writes.sampled(2, gpu.lightTexture(), resources.linear);
+                    writes.sampled(2, resources.lightTexture, resources.linear);
                 }
                 writes.sampled(3, gpu.materialTexture(draw.material), resources.linear);
                 pipeline.push(cmd, writes);

@@ -62,8 +62,7 @@ bool anyPixelMarched(const scene::Scene& scene, const minmax::EpipolarSetup& set
     return false;
 }
 
-const char* rectifyShader(const scene::Scene& scene) {
-    const bool shadowed = scene.hasGeometry();
+const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
     switch (scene.light.type) {
         case scene::LightType::Point:
             return shadowed ? "minmax/rectify_point.frag" : "minmax/rectify_unshadowed.frag";
@@ -185,7 +184,7 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
 fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& resources,
                                 const MinmaxFrameState& state, const MinmaxInputs& inputs,
                                 fg::ImageHandle target) {
-    const scene::Scene& scene = resources.gpuScene.scene();
+    const scene::Scene& scene = resources.scene;
     const uint32_t slices = state.setup.slices;
     const uint32_t columns = state.setup.columns;
     const VkBuffer minmaxBuffer = state.uniformBuffer->handle();
@@ -215,7 +214,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         if (inputs.shadowMap.valid()) {
             b.read(inputs.shadowMap, sampled);
         }
-        const std::string shader = rectifyShader(scene);
+        const std::string shader = rectifyShader(scene, resources.shadowed);
         const bool textured = state.textured;
         const fg::ImageHandle shadowMap = inputs.shadowMap;
         return [&resources, pushUniforms, shader, textured, shadowMap, columns,
@@ -236,8 +235,8 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             if (shadowMap.valid()) {
                 writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
             }
-            if (resources.gpuScene.scene().light.texture) {
-                writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
+            if (resources.scene.light.texture) {
+                writes.sampled(2, resources.lightTexture, resources.linear);
             }
             VkCommandBuffer cmd = ctx.commandBuffer();
             pipeline.bind(cmd);
@@ -443,10 +442,10 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             }
             scatter = b.writeColor(scatter, 0, fg::LoadOp::Load);
             const std::string shader =
-                fmt::format("minmax/epipole_{}.frag", shaderSuffix(shadowVariantFor(scene)));
+                fmt::format("minmax/epipole_{}.frag", shaderSuffix(shadowVariantFor(resources)));
             const fg::ImageHandle distance = inputs.surfaceDistance;
             const fg::ImageHandle shadowMap = inputs.shadowMap;
-            const bool textured = shadowVariantFor(scene) == ShadowVariant::Map2DTextured;
+            const bool textured = shadowVariantFor(resources) == ShadowVariant::Map2DTextured;
             return [&resources, pushUniforms, shader, distance, shadowMap,
                     textured](fg::PassContext& ctx) {
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
@@ -463,7 +462,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                     writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
                 }
                 if (textured) {
-                    writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
+                    writes.sampled(2, resources.lightTexture, resources.linear);
                 }
                 writes.sampled(3, ctx.image(distance).view, resources.nearest);
                 pipeline.bind(ctx.commandBuffer());

@@ -40,7 +40,7 @@ fg::ImageHandle addRaymarchPass(fg::FrameGraph& graph, const PassResources& reso
         }
         out = compute ? builder.write(scatter, fg::access::kStorageWriteCompute)
                       : builder.writeColor(scatter, 0);
-        const ShadowVariant variant = shadowVariantFor(resources.gpuScene.scene());
+        const ShadowVariant variant = shadowVariantFor(resources);
         const std::string shader = fmt::format("raymarch/raymarch_{}.{}", shaderSuffix(variant),
                                                compute ? "comp" : "frag");
         return [&resources, shader, compute, variant, surfaceDistance, shadowMap, scatter, width,
@@ -52,7 +52,7 @@ fg::ImageHandle addRaymarchPass(fg::FrameGraph& graph, const PassResources& reso
                 writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
             }
             if (variant == ShadowVariant::Map2DTextured) {
-                writes.sampled(2, resources.gpuScene.lightTexture(), resources.linear);
+                writes.sampled(2, resources.lightTexture, resources.linear);
             }
             writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
             if (compute) {

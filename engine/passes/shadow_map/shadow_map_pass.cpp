@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "passes/gpu_scene.hpp"
+
 namespace vs::passes {
 
 namespace {
@@ -65,10 +67,10 @@ fg::ImageHandle addShadowMapPasses(fg::FrameGraph& graph, const PassResources& r
                 glm::vec4(glm::vec3(projection.forward),
                           projection.type == scene::LightType::Directional ? 1.0f : 0.0f)};
             return [&resources, params](fg::PassContext& ctx) {
-                const render::GpuScene& gpu = resources.gpuScene;
-                if (!gpu.hasGeometry()) {
+                if (resources.geometry == nullptr || !resources.geometry->hasGeometry()) {
                     return;
                 }
+                const GpuScene& gpu = *resources.geometry;
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(pipelineDesc());
                 VkCommandBuffer cmd = ctx.commandBuffer();
                 pipeline.bind(cmd);

@@ -1,4 +1,4 @@
-#include "volumetrics.hpp"
+#include "effect/volumetrics.hpp"
 
 #include "passes/raymarch/raymarch_pass.hpp"
 

@@ -1,19 +1,17 @@
-#include "render/gpu_scene.hpp"
+#include "passes/gpu_scene.hpp"
 
 #include <cstring>
 
-#include "core/error.hpp"
-
-namespace vs::render {
+namespace vs::passes {
 
 namespace {
 
 std::unique_ptr<vk::Image> uploadTexture(vk::Context& context, uint32_t width, uint32_t height,
                                          std::span<const float> rgba) {
     auto image =
-        std::make_unique<vk::Image>(context, fg::ImageDesc{.width = width, .height = height},
+        std::make_unique<vk::Image>(context, vk::ImageDesc{.width = width, .height = height},
                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    vk::uploadImage(context, *image, std::as_bytes(rgba), fg::access::kSampledFragment);
+    vk::uploadImage(context, *image, std::as_bytes(rgba), vk::access::kSampledFragment);
     return image;
 }
 
@@ -46,10 +44,7 @@ VkImageView GpuScene::materialTexture(uint32_t material) const {
 }
 
 VkImageView GpuScene::lightTexture() const {
-    if (!scene_.light.texture) {
-        fail("{}: the light has no projector texture", scene_.source);
-    }
-    return textures_.at(*scene_.light.texture)->view();
+    return scene_.light.texture ? textures_.at(*scene_.light.texture)->view() : VK_NULL_HANDLE;
 }
 
-}  // namespace vs::render
+}  // namespace vs::passes

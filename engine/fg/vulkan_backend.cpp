@@ -1,32 +1,32 @@
-#include "vk/graph_backend.hpp"
+#include "fg/vulkan_backend.hpp"
 
 #include "core/error.hpp"
 #include "vk/context.hpp"
 
-namespace vs::vk {
+namespace vs::fg {
 
-Image& TransientPool::get(uint32_t slot, const fg::ImageDesc& desc, VkImageUsageFlags usage) {
-    std::unique_ptr<Image>& image = images_[slot];
+vk::Image& TransientPool::get(uint32_t slot, const ImageDesc& desc, VkImageUsageFlags usage) {
+    std::unique_ptr<vk::Image>& image = images_[slot];
     if (!image || !(image->desc() == desc) || (image->usage() & usage) != usage) {
-        image = std::make_unique<Image>(context_, desc, usage);
+        image = std::make_unique<vk::Image>(context_, desc, usage);
     }
     return *image;
 }
 
-fg::PhysicalImage GraphBackend::transient(uint32_t slot, const fg::ImageDesc& desc,
-                                          VkImageUsageFlags usage) {
+PhysicalImage VulkanBackend::transient(uint32_t slot, const ImageDesc& desc,
+                                       VkImageUsageFlags usage) {
     return pool_.get(slot, desc, usage).physical();
 }
 
-void GraphBackend::barriers(std::span<const fg::ImageBarrier> barriers,
-                            std::span<const fg::PhysicalImage* const> images) {
+void VulkanBackend::barriers(std::span<const ImageBarrier> barriers,
+                             std::span<const PhysicalImage* const> images) {
     if (barriers.empty()) {
         return;
     }
     std::vector<VkImageMemoryBarrier2> list;
     list.reserve(barriers.size());
     for (size_t i = 0; i < barriers.size(); ++i) {
-        const fg::ImageBarrier& b = barriers[i];
+        const ImageBarrier& b = barriers[i];
         VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
         barrier.srcStageMask = b.src.stage;
         barrier.srcAccessMask = b.src.access;
@@ -37,8 +37,8 @@ void GraphBackend::barriers(std::span<const fg::ImageBarrier> barriers,
         barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         barrier.image = images[i]->image;
-        barrier.subresourceRange = {aspectOf(images[i]->desc.format), 0, VK_REMAINING_MIP_LEVELS, 0,
-                                    VK_REMAINING_ARRAY_LAYERS};
+        barrier.subresourceRange = {vk::aspectOf(images[i]->desc.format), 0,
+                                    VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
         list.push_back(barrier);
     }
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
@@ -47,27 +47,27 @@ void GraphBackend::barriers(std::span<const fg::ImageBarrier> barriers,
     vkCmdPipelineBarrier2(cmd_, &dependency);
 }
 
-void GraphBackend::beginPass(const std::string& name, fg::PassForm form) {
+void VulkanBackend::beginPass(const std::string& name, PassForm form) {
     if (timer_ != nullptr) {
-        timer_->begin(cmd_, name, form == fg::PassForm::Compute);
+        timer_->begin(cmd_, name, form == PassForm::Compute);
     }
 }
 
-void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
-                                  std::span<const fg::PhysicalImage* const> images) {
+void VulkanBackend::beginRendering(std::span<const Attachment> attachments,
+                                   std::span<const PhysicalImage* const> images) {
     std::vector<VkRenderingAttachmentInfo> colors;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     bool hasDepth = false;
     VkExtent2D extent{0, 0};
     for (size_t i = 0; i < attachments.size(); ++i) {
-        const fg::Attachment& a = attachments[i];
+        const Attachment& a = attachments[i];
         VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         info.imageView = images[i]->subresourceView(a.level, a.layer);
         info.imageLayout = a.depth ? VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL
                                    : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        info.loadOp = a.load == fg::LoadOp::Clear  ? VK_ATTACHMENT_LOAD_OP_CLEAR
-                      : a.load == fg::LoadOp::Load ? VK_ATTACHMENT_LOAD_OP_LOAD
-                                                   : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        info.loadOp = a.load == LoadOp::Clear  ? VK_ATTACHMENT_LOAD_OP_CLEAR
+                      : a.load == LoadOp::Load ? VK_ATTACHMENT_LOAD_OP_LOAD
+                                               : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
         info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         info.clearValue = a.clear;
         extent = {std::max(1u, images[i]->desc.width >> a.level),
@@ -99,24 +99,24 @@ void GraphBackend::beginRendering(std::span<const fg::Attachment> attachments,
     vkCmdSetScissor(cmd_, 0, 1, &scissor);
 }
 
-void GraphBackend::endRendering() {
+void VulkanBackend::endRendering() {
     vkCmdEndRendering(cmd_);
 }
 
-void GraphBackend::endPass(const std::string& /*name*/) {
+void VulkanBackend::endPass(const std::string& /*name*/) {
     if (timer_ != nullptr) {
         timer_->end(cmd_);
     }
 }
 
-std::vector<PassTime> runGraph(Context& context, fg::FrameGraph& graph, TransientPool& pool) {
-    GpuTimer timer(context);
+std::vector<vk::PassTime> runGraph(vk::Context& context, FrameGraph& graph, TransientPool& pool) {
+    vk::GpuTimer timer(context);
     context.submitAndWait([&](VkCommandBuffer cmd) {
         timer.reset(cmd);
-        GraphBackend backend(cmd, pool, &timer);
+        VulkanBackend backend(cmd, pool, &timer);
         graph.execute(backend);
     });
     return timer.results();
 }
 
-}  // namespace vs::vk
+}  // namespace vs::fg

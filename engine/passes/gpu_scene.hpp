@@ -9,7 +9,7 @@
 #include "vk/buffer.hpp"
 #include "vk/image.hpp"
 
-namespace vs::render {
+namespace vs::passes {
 
 class GpuScene {
 public:
@@ -21,7 +21,7 @@ public:
     VkBuffer indexBuffer() const { return indices_ ? indices_->handle() : VK_NULL_HANDLE; }
     /// The base-colour texture of a material, or a white texel when it has none.
     VkImageView materialTexture(uint32_t material) const;
-    /// The spot light's projector texture, if it has one.
+    /// The spot light's projector texture, or VK_NULL_HANDLE when it has none.
     VkImageView lightTexture() const;
 
 private:
@@ -33,4 +33,4 @@ private:
     std::unique_ptr<vk::Image> white_;
 };
 
-}  // namespace vs::render
+}  // namespace vs::passes

@@ -1,4 +1,4 @@
-#include "vk/shader_library.hpp"
+#include "core/shader_library.hpp"
 
 #include "core/error.hpp"
 
