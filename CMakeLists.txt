@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(volshadow VERSION 0.1.0 LANGUAGES CXX)
+project(volshadow VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+option(BUILD_SHARED_LIBS "Build the installable volshadow library as a shared library" OFF)
+if(BUILD_SHARED_LIBS)
+  # Static parts (the shader objects, the engine's internal library) end up in a .so.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 option(VOLSHADOW_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(VOLSHADOW_CLANG_TIDY "Run clang-tidy on every C++ file while building" OFF)
 

@@ -3,11 +3,12 @@
 # own SPIR-V and nothing compiled is ever committed. #include dependencies are tracked
 # through glslang's --depfile.
 #
-# volshadow_add_shader_library(<target> ROOT <dir> REGISTRY <function> SOURCES <files...>)
-#   defines a static library whose function `std::span<const vs::ShaderBinary> <function>()`
+# volshadow_add_shader_library(<target> [OBJECT] ROOT <dir> REGISTRY <function> SOURCES <files...>)
+#   defines a static library (an object library with OBJECT, for linking into another library)
+#   whose function `std::span<const vs::ShaderBinary> <function>()`
 #   lists every shader, named by its path under ROOT without ".glsl" (e.g. "blur/blur.frag").
 function(volshadow_add_shader_library target)
-  cmake_parse_arguments(ARG "" "ROOT;REGISTRY" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "OBJECT" "ROOT;REGISTRY" "SOURCES" ${ARGN})
   set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   set(headers "")
   set(entries "")
@@ -58,7 +59,11 @@ const ShaderBinary kShaders[] = {
 std::span<const ShaderBinary> @ARG_REGISTRY@() { return kShaders; }
 }  // namespace vs
 " @ONLY)
-  add_library(${target} STATIC "${registry}" ${headers})
+  if(ARG_OBJECT)
+    add_library(${target} OBJECT "${registry}" ${headers})
+  else()
+    add_library(${target} STATIC "${registry}" ${headers})
+  endif()
   target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/engine")
   target_link_libraries(${target} PRIVATE volshadow_warnings)
 endfunction()

@@ -2,7 +2,7 @@
 
 #include "passes/raymarch/raymarch_pass.hpp"
 
-namespace vs {
+namespace vs::effect {
 
 fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResources& resources,
                                const VolumetricsInputs& inputs, fg::ImageHandle target) {
@@ -18,4 +18,4 @@ fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResource
                                    inputs.surfaceDistance, inputs.shadowMap, target);
 }
 
-}  // namespace vs
+}  // namespace vs::effect

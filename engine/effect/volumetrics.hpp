@@ -10,7 +10,7 @@
 #include "passes/minmax/minmax_passes.hpp"
 #include "passes/pass_resources.hpp"
 
-namespace vs {
+namespace vs::effect {
 
 struct VolumetricsInputs {
     uint32_t width = 0;
@@ -27,4 +27,4 @@ struct VolumetricsInputs {
 fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResources& resources,
                                const VolumetricsInputs& inputs, fg::ImageHandle target = {});
 
-}  // namespace vs
+}  // namespace vs::effect

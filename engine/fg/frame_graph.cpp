@@ -1,8 +1,10 @@
 #include "fg/frame_graph.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include "core/error.hpp"
+#include "fg/detail/access.hpp"
 #include "fg/detail/barriers.hpp"
 #include "fg/detail/cull.hpp"
 #include "fg/detail/dump.hpp"
@@ -47,10 +49,11 @@ ImageHandle PassBuilder::writeColor(ImageHandle handle, uint32_t slot, LoadOp lo
     return handle.next();
 }
 
-ImageHandle PassBuilder::writeDepth(ImageHandle handle, LoadOp load, float clearDepth) {
+ImageHandle PassBuilder::writeDepth(ImageHandle handle, LoadOp load, float clearDepth,
+                                    uint32_t layer) {
     PassNode& pass = graph_.impl_->decl.passes[pass_];
     pass.uses.push_back({handle, access::kDepthAttachment, true, access::kDepthAttachment});
-    Attachment attachment{handle, 0, load, {}, true};
+    Attachment attachment{handle, 0, load, {}, true, 0, layer};
     attachment.clear.depthStencil = {clearDepth, 0};
     pass.attachments.push_back(attachment);
     return handle.next();
@@ -155,6 +158,40 @@ private:
 
 }  // namespace
 
+namespace {
+
+using PhysicalOf = std::function<const PhysicalImage*(uint32_t)>;
+
+// One pass: its dynamic rendering (fragment passes with attachments) around its commands.
+void runPass(const Declarations& decl, const PassNode& pass, Backend& backend,
+             const PhysicalOf& physical) {
+    backend.beginPass(pass.name, pass.form);
+    const bool rendering = pass.form == PassForm::Fragment && !pass.attachments.empty();
+    if (rendering) {
+        // Colour attachments by slot, then depth: the order a backend lays them out in.
+        std::vector<Attachment> attachments = pass.attachments;
+        std::stable_sort(
+            attachments.begin(), attachments.end(), [](const Attachment& a, const Attachment& b) {
+                return std::make_pair(a.depth, a.slot) < std::make_pair(b.depth, b.slot);
+            });
+        std::vector<const PhysicalImage*> images;
+        for (const Attachment& a : attachments) {
+            images.push_back(physical(a.image.id));
+        }
+        backend.beginRendering(attachments, images);
+    }
+    if (pass.execute) {
+        ExecuteContext context(decl, pass, backend.commandBuffer(), physical);
+        pass.execute(context);
+    }
+    if (rendering) {
+        backend.endRendering();
+    }
+    backend.endPass(pass.name);
+}
+
+}  // namespace
+
 void FrameGraph::execute(Backend& backend) {
     const Plan& plan = compiledPlan(*impl_, "execute()");
     const Declarations& decl = impl_->decl;
@@ -163,8 +200,7 @@ void FrameGraph::execute(Backend& backend) {
     for (uint32_t s = 0; s < plan.slots.size(); ++s) {
         slots.push_back(backend.transient(s, plan.slots[s].desc, plan.slots[s].usage));
     }
-    const std::function<const PhysicalImage*(uint32_t)> physical =
-        [&](uint32_t id) -> const PhysicalImage* {
+    const PhysicalOf physical = [&](uint32_t id) -> const PhysicalImage* {
         const detail::ResourceNode& r = decl.resources[id];
         return r.imported ? &r.physical : &slots[plan.slotOf[id]];
     };
@@ -179,34 +215,71 @@ void FrameGraph::execute(Backend& backend) {
         backend.barriers(barriers, images);
     };
     for (size_t position = 0; position < plan.order.size(); ++position) {
-        const PassNode& pass = decl.passes[plan.order[position]];
         runBarriers(plan.barriers[position]);
-        backend.beginPass(pass.name, pass.form);
-        const bool rendering = pass.form == PassForm::Fragment && !pass.attachments.empty();
-        if (rendering) {
-            // Colour attachments by slot, then depth: the order a backend lays them out in.
-            std::vector<Attachment> attachments = pass.attachments;
-            std::stable_sort(attachments.begin(), attachments.end(),
-                             [](const Attachment& a, const Attachment& b) {
-                                 return std::make_pair(a.depth, a.slot) <
-                                        std::make_pair(b.depth, b.slot);
-                             });
-            std::vector<const PhysicalImage*> images;
-            for (const Attachment& a : attachments) {
-                images.push_back(physical(a.image.id));
-            }
-            backend.beginRendering(attachments, images);
-        }
-        if (pass.execute) {
-            ExecuteContext context(decl, pass, backend.commandBuffer(), physical);
-            pass.execute(context);
-        }
-        if (rendering) {
-            backend.endRendering();
-        }
-        backend.endPass(pass.name);
+        runPass(decl, decl.passes[plan.order[position]], backend, physical);
     }
     runBarriers(plan.finalBarriers);
+}
+
+PlanDescription FrameGraph::describePlan() const {
+    const Plan& plan = compiledPlan(*impl_, "describePlan()");
+    const Declarations& decl = impl_->decl;
+    PlanDescription out;
+    std::map<uint32_t, uint32_t> indexOf;  // ImageHandle::id -> index in out.resources
+    for (uint32_t p : plan.order) {
+        const PassNode& pass = decl.passes[p];
+        PlanDescription::Pass described{pass.name, pass.form, {}};
+        for (const Use& use : pass.uses) {
+            auto [it, added] = indexOf.try_emplace(use.handle.id, uint32_t(out.resources.size()));
+            if (added) {
+                const detail::ResourceNode& r = decl.resources[use.handle.id];
+                out.resources.push_back({use.handle.id, r.name, r.desc, r.imported,
+                                         r.imported ? r.physical : PhysicalImage{}, r.initial,
+                                         r.final, 0});
+            }
+            out.resources[it->second].usage |= detail::usageOf(use.access);
+            described.uses.push_back({it->second, use.access, use.write});
+        }
+        out.passes.push_back(std::move(described));
+    }
+    return out;
+}
+
+void FrameGraph::executePass(size_t position, Backend& backend,
+                             std::span<const PhysicalImage> images) {
+    const Plan& plan = compiledPlan(*impl_, "executePass()");
+    if (position >= plan.order.size()) {
+        fail("frame graph: executePass({}): the plan runs {} passes", position, plan.order.size());
+    }
+    const Declarations& decl = impl_->decl;
+    // The description numbers resources in order of first use; rebuild that map.
+    std::map<uint32_t, uint32_t> indexOf;
+    for (uint32_t p : plan.order) {
+        for (const Use& use : decl.passes[p].uses) {
+            indexOf.try_emplace(use.handle.id, uint32_t(indexOf.size()));
+        }
+    }
+    if (images.size() != indexOf.size()) {
+        fail("frame graph: executePass({}): {} images bound, the plan uses {}", position,
+             images.size(), indexOf.size());
+    }
+    const PhysicalOf physical = [&](uint32_t id) -> const PhysicalImage* {
+        return &images[indexOf.at(id)];
+    };
+    runPass(decl, decl.passes[plan.order[position]], backend, physical);
+}
+
+void FrameGraph::rebindImport(ImageHandle image, const PhysicalImage& physical) {
+    if (image.id >= impl_->decl.resources.size() || !impl_->decl.resources[image.id].imported) {
+        fail("frame graph: rebindImport: {} is not an imported image",
+             detail::imageLabel(impl_->decl, image.id));
+    }
+    detail::ResourceNode& r = impl_->decl.resources[image.id];
+    if (!(physical.desc == r.desc)) {
+        fail("frame graph: rebindImport: \"{}\" was imported as {}x{}, rebound as {}x{}", r.name,
+             r.desc.width, r.desc.height, physical.desc.width, physical.desc.height);
+    }
+    r.physical = physical;
 }
 
 std::string FrameGraph::dumpText() const {

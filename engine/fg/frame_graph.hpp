@@ -25,14 +25,14 @@
 #include <vulkan/vulkan_core.h>
 
 #include "vk/image_types.hpp"
+#include "volshadow/types.hpp"
 
 namespace vs::fg {
 
 /// How a pass runs. Both forms of one logical pass declare the same outputs with the same
 /// formats; only the declared usage differs. Fragment-form passes obey the DX9 profile.
-enum class PassForm { Fragment, Compute };
-
-const char* toString(PassForm form);
+using PassForm = volshadow::PassForm;
+using volshadow::toString;
 
 // The image vocabulary (descriptions, accesses, physical images) is the Vulkan layer's: the
 // graph plans with it and needs no device.
@@ -101,7 +101,7 @@ public:
                                          uint32_t layer = 0);
     /// The depth attachment of a raster pass.
     [[nodiscard]] ImageHandle writeDepth(ImageHandle handle, LoadOp load = LoadOp::Clear,
-                                         float clearDepth = 1.0f);
+                                         float clearDepth = 1.0f, uint32_t layer = 0);
     /// Keeps the pass even if nothing reads what it writes (it has an effect elsewhere).
     void sideEffect();
 
@@ -137,6 +137,33 @@ public:
     virtual void endPass(const std::string& name) = 0;
 };
 
+/// The compiled plan in plain terms, for another engine's frame graph to schedule: the images
+/// the running passes use (renumbered densely) and each pass's uses, in run order.
+struct PlanDescription {
+    struct Resource {
+        uint32_t id = 0;  ///< the ImageHandle::id it describes
+        std::string name;
+        ImageDesc desc;
+        bool imported = false;
+        PhysicalImage physical;  ///< imported images: the one imported (or rebound)
+        Access initial;          ///< imported images: the states importImage() was given
+        Access final;
+        VkImageUsageFlags usage = 0;  ///< the union of the running passes' declared uses
+    };
+    struct Use {
+        uint32_t resource = 0;  ///< index into `resources`
+        Access access;
+        bool write = false;
+    };
+    struct Pass {
+        std::string name;
+        PassForm form = PassForm::Fragment;
+        std::vector<Use> uses;
+    };
+    std::vector<Resource> resources;
+    std::vector<Pass> passes;
+};
+
 class FrameGraph {
 public:
     FrameGraph();
@@ -164,6 +191,16 @@ public:
 
     /// Records the compiled plan through `backend`. compile() must have run.
     void execute(Backend& backend);
+
+    /// The running passes and their images, for a host's frame graph (after compile()).
+    PlanDescription describePlan() const;
+    /// Records the running pass at `position` (in describePlan() order) alone: its dynamic
+    /// rendering and commands, none of the plan's barriers. `images` gives the physical image
+    /// of each PlanDescription resource index; the backend's transient() is not called.
+    void executePass(size_t position, Backend& backend, std::span<const PhysicalImage> images);
+    /// Puts another physical image behind an imported one (the same description), so that a
+    /// compiled plan can run on the images a host binds each frame. Keeps the plan.
+    void rebindImport(ImageHandle image, const PhysicalImage& physical);
 
     /// The compiled plan: passes that run in order with their barriers, culled passes and
     /// why, transients with their lifetimes and slots.

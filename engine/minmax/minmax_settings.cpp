@@ -9,49 +9,51 @@ namespace vs::minmax {
 
 void validateMinmaxSettings(const MinmaxSettings& s) {
     if (s.slices < 1 || s.slices > kMaxTextureSide) {
-        fail("--slices {} is not in [1, {}]", s.slices, kMaxTextureSide);
+        failField("minmax.slices", s.slices, "not in [1, {}]", kMaxTextureSide);
     }
     // The prefix-sum tables have columns + 1 texels per row.
     if (s.columns < 1 || s.columns + 1 > kMaxTextureSide) {
-        fail("--columns {} is not in [1, {}] (the prefix-sum tables need columns + 1 texels)",
-             s.columns, kMaxTextureSide - 1);
+        failField("minmax.columns", s.columns,
+                  "not in [1, {}] (the prefix-sum tables need columns + 1 texels)",
+                  kMaxTextureSide - 1);
     }
     if (s.terms > kMaxTerms) {
-        fail("--terms {} is more than {}", s.terms, kMaxTerms);
+        failField("minmax.terms", s.terms, "more than {}", kMaxTerms);
     }
     if (s.terms == 0 && !(s.errorTarget > 0.0 && s.errorTarget < 1.0)) {
-        fail("--error-target {} is not in (0, 1) (it is used because --terms is 0)", s.errorTarget);
+        failField("minmax.errorTarget", s.errorTarget,
+                  "not in (0, 1) (it is used because minmax.terms is 0)");
     }
-    for (const uint32_t grid : {s.gridBeta, s.gridGamma}) {
-        if (grid != 0 && (grid < 8 || grid > 1024)) {
-            fail("--svd-grid {} is not 0 (automatic) or in [8, 1024]", grid);
-        }
+    if (s.gridBeta != 0 && (s.gridBeta < 8 || s.gridBeta > 1024)) {
+        failField("minmax.gridBeta", s.gridBeta, "not 0 (automatic) or in [8, 1024]");
+    }
+    if (s.gridGamma != 0 && (s.gridGamma < 8 || s.gridGamma > 1024)) {
+        failField("minmax.gridGamma", s.gridGamma, "not 0 (automatic) or in [8, 1024]");
     }
     const uint32_t smallest =
         std::min(s.gridBeta == 0 ? 64u : s.gridBeta, s.gridGamma == 0 ? 64u : s.gridGamma);
     if (s.terms > smallest) {
-        fail("--terms {} is more than the SVD grid's smaller side {} (--svd-grid)", s.terms,
-             smallest);
+        failField("minmax.terms", s.terms,
+                  "more than the SVD grid's smaller side {} (minmax.gridBeta, minmax.gridGamma)",
+                  smallest);
     }
     if (s.betaTableSize < 2 || s.betaTableSize > kMaxTextureSide) {
-        fail("MinmaxSettings::betaTableSize {} is not in [2, {}]", s.betaTableSize,
-             kMaxTextureSide);
+        failField("minmax.betaTableSize", s.betaTableSize, "not in [2, {}]", kMaxTextureSide);
     }
     if (!(s.epipoleAngle >= 0.0 && s.epipoleAngle < 0.5)) {
-        fail("--epipole-angle {} is not in [0, 0.5) radians", s.epipoleAngle);
+        failField("minmax.epipoleAngle", s.epipoleAngle, "not in [0, 0.5) radians");
     }
     if (!(s.minRaySpan >= 0.0 && s.minRaySpan < 1.0)) {
-        fail("MinmaxSettings::minRaySpan {} is not in [0, 1)", s.minRaySpan);
+        failField("minmax.minRaySpan", s.minRaySpan, "not in [0, 1)");
     }
     if (!(s.tailCells >= 0.0 && s.tailCells <= 64.0)) {
-        fail("--tail-cells {} is not in [0, 64]", s.tailCells);
+        failField("minmax.tailCells", s.tailCells, "not in [0, 64]");
     }
     if (s.maxIterations < 1 || s.maxIterations > 65536) {
-        fail("--max-iterations {} is not in [1, 65536]", s.maxIterations);
+        failField("minmax.maxIterations", s.maxIterations, "not in [1, 65536]");
     }
     if (s.fallbackSteps < 1 || s.fallbackSteps > kMaxTextureSide) {
-        fail("MinmaxSettings::fallbackSteps {} is not in [1, {}]", s.fallbackSteps,
-             kMaxTextureSide);
+        failField("minmax.fallbackSteps", s.fallbackSteps, "not in [1, {}]", kMaxTextureSide);
     }
 }
 
@@ -67,3 +69,11 @@ uint32_t svdGridForPhase(double g) {
 }
 
 }  // namespace vs::minmax
+
+namespace volshadow {
+
+void validate(const MinmaxSettings& settings) {
+    vs::minmax::validateMinmaxSettings(settings);
+}
+
+}  // namespace volshadow

@@ -34,20 +34,20 @@ const char* toString(Aov aov) {
 void validateSettings(const RenderSettings& s) {
     if (s.width == 0 || s.height == 0 || s.width > dx9::kMaxImageSide ||
         s.height > dx9::kMaxImageSide) {
-        fail("--size {}x{}: each side must be between 1 and {}", s.width, s.height,
-             dx9::kMaxImageSide);
+        failField("size", fmt::format("{}x{}", s.width, s.height),
+                  "each side must be between 1 and {}", dx9::kMaxImageSide);
     }
     if (s.steps == 0 || s.steps > 16384) {
-        fail("--steps {}: must be between 1 and 16384", s.steps);
+        failField("steps", s.steps, "must be between 1 and 16384");
     }
     if (s.shadowSize < 16 || s.shadowSize > dx9::kMaxImageSide) {
-        fail("--shadow-size {}: must be between 16 and {}", s.shadowSize, dx9::kMaxImageSide);
+        failField("shadowSize", s.shadowSize, "must be between 16 and {}", dx9::kMaxImageSide);
     }
     if (!(s.referenceTolerance > 0.0 && s.referenceTolerance < 1.0)) {
-        fail("--tolerance {}: must be in (0, 1)", s.referenceTolerance);
+        failField("referenceTolerance", s.referenceTolerance, "must be in (0, 1)");
     }
     if (!(s.exposure >= 0.0f) || std::isinf(s.exposure)) {
-        fail("--exposure {}: must be finite and >= 0", s.exposure);
+        failField("exposure", s.exposure, "must be finite and >= 0");
     }
     if (s.method == Method::Minmax) {
         minmax::validateMinmaxSettings(s.minmax);

@@ -33,7 +33,7 @@ struct RenderSettings {
     minmax::MinmaxSettings minmax;  ///< --method minmax
 };
 
-/// Checks ranges; throws vs::Error naming the setting (as its command-line flag).
+/// Checks ranges; throws vs::Error naming the field ("steps", "minmax.slices").
 void validateSettings(const RenderSettings& settings);
 
 }  // namespace vs::render

@@ -9,10 +9,10 @@
 #include "fg/vulkan_backend.hpp"
 #include "passes/camera/camera_pass.hpp"
 #include "passes/composite/composite_pass.hpp"
+#include "passes/frame_uniforms.hpp"
 #include "passes/gpu_scene.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "passes/tonemap/tonemap_pass.hpp"
-#include "render/frame_uniforms.hpp"
 #include "render/reference_frame.hpp"
 #include "scene/light_projection.hpp"
 #include "vk/buffer.hpp"
@@ -66,13 +66,13 @@ struct Renderer::Impl {
           pipelines(c),
           nearest(c, false),
           linear(c, true),
-          frameBuffer(c, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
+          frameBuffer(c, sizeof(passes::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT),
           pool(c),
           resources{.pipelines = pipelines,
                     .nearest = nearest.handle(),
                     .linear = linear.handle(),
                     .frameUniforms = frameBuffer.handle(),
-                    .frameUniformBytes = sizeof(FrameUniforms),
+                    .frameUniformBytes = sizeof(passes::FrameUniforms),
                     .scene = s,
                     .shadowed = s.hasGeometry(),
                     .lightTexture = gpuScene.lightTexture(),
@@ -93,9 +93,9 @@ struct Renderer::Impl {
     }
 
     void writeUniforms(const RenderSettings& settings) {
-        const FrameUniforms uniforms =
-            makeFrameUniforms(scene, projection, settings.width, settings.height,
-                              settings.shadowSize, settings.steps);
+        const passes::FrameUniforms uniforms =
+            passes::makeFrameUniforms(scene, projection, settings.width, settings.height,
+                                      settings.shadowSize, settings.steps);
         std::memcpy(frameBuffer.mapped(), &uniforms, sizeof(uniforms));
     }
 
@@ -166,13 +166,13 @@ struct Renderer::Impl {
                                           fg::access::kNone, readable);
                 }
             }
-            const VolumetricsInputs inputs{.width = w,
-                                           .height = h,
-                                           .form = settings.path,
-                                           .surfaceDistance = camera.surfaceDistance,
-                                           .shadowMap = shadowMap,
-                                           .minmax = minmax.get()};
-            scatter = addVolumetrics(graph, resources, inputs, scatterTarget);
+            const effect::VolumetricsInputs inputs{.width = w,
+                                                   .height = h,
+                                                   .form = settings.path,
+                                                   .surfaceDistance = camera.surfaceDistance,
+                                                   .shadowMap = shadowMap,
+                                                   .minmax = minmax.get()};
+            scatter = effect::addVolumetrics(graph, resources, inputs, scatterTarget);
         }
         fg::ImageHandle displayTarget;
         if (wantsDisplay(settings)) {

@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "volshadow/types.hpp"
+
 namespace vs::scene {
 
 /// Perspective camera looking down its local -Z with +Y up (glTF convention).
@@ -22,9 +24,8 @@ struct Camera {
     double zfar = 100.0;  ///< rays that meet no surface are integrated to this plane
 };
 
-enum class LightType { Point, Spot, Directional };
-
-const char* toString(LightType type);
+using LightType = volshadow::LightType;
+using volshadow::toString;
 
 struct Light {
     LightType type = LightType::Point;

@@ -39,9 +39,20 @@ VkImageAspectFlags aspectOf(VkFormat format) {
         case VK_FORMAT_D32_SFLOAT:
         case VK_FORMAT_X8_D24_UNORM_PACK32:
             return VK_IMAGE_ASPECT_DEPTH_BIT;
+        case VK_FORMAT_D16_UNORM_S8_UINT:
+        case VK_FORMAT_D24_UNORM_S8_UINT:
+        case VK_FORMAT_D32_SFLOAT_S8_UINT:
+            return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
         default:
             return VK_IMAGE_ASPECT_COLOR_BIT;
     }
+}
+
+VkImageAspectFlags viewAspectOf(VkFormat format) {
+    const VkImageAspectFlags aspects = aspectOf(format);
+    return (aspects & VK_IMAGE_ASPECT_DEPTH_BIT) != 0
+               ? VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT}
+               : aspects;
 }
 
 Image::Image(Context& context, const ImageDesc& desc, VkImageUsageFlags usage)
@@ -108,7 +119,7 @@ VkImageView Image::makeView(VkImageViewType type, uint32_t level, uint32_t level
     info.image = image_;
     info.viewType = type;
     info.format = desc_.format;
-    info.subresourceRange = {aspectOf(desc_.format), level, levels, layer, layers};
+    info.subresourceRange = {viewAspectOf(desc_.format), level, levels, layer, layers};
     VkImageView view = VK_NULL_HANDLE;
     VK_CHECK(vkCreateImageView(device_, &info, allocator_, &view));
     return view;
@@ -169,7 +180,7 @@ void uploadImage(Context& context, Image& image, std::span<const std::byte> texe
     context.submitAndWait([&](VkCommandBuffer cmd) {
         pipelineBarrier(cmd, barrierFor(image, access::kNone, access::kTransferDst));
         VkBufferImageCopy region{};
-        region.imageSubresource = {aspectOf(desc.format), 0, 0, 1};
+        region.imageSubresource = {viewAspectOf(desc.format), 0, 0, 1};
         region.imageExtent = {desc.width, desc.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.handle(), image.handle(),
                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
@@ -185,7 +196,7 @@ std::vector<std::byte> readbackImage(Context& context, const Image& image, const
     context.submitAndWait([&](VkCommandBuffer cmd) {
         pipelineBarrier(cmd, barrierFor(image, current, access::kTransferSrc));
         VkBufferImageCopy region{};
-        region.imageSubresource = {aspectOf(desc.format), level, layer, 1};
+        region.imageSubresource = {viewAspectOf(desc.format), level, layer, 1};
         region.imageExtent = {std::max(1u, desc.width >> level), std::max(1u, desc.height >> level),
                               1};
         vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

@@ -15,7 +15,10 @@ class Context;
 
 /// Bytes per texel of the formats volshadow uses; throws for others.
 uint32_t texelSize(VkFormat format);
+/// Every aspect of the format (depth and stencil for a combined format): what barriers name.
 VkImageAspectFlags aspectOf(VkFormat format);
+/// The aspect views and copies use: depth alone for a combined depth-stencil format.
+VkImageAspectFlags viewAspectOf(VkFormat format);
 
 class Image {
 public:

@@ -164,9 +164,20 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
         VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = desc.depthTest ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    depth.depthCompareOp = desc.depthCompare;
     std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size());
     for (VkPipelineColorBlendAttachmentState& blend : blends) {
+        if (desc.blend != Blend::None) {
+            blend.blendEnable = VK_TRUE;
+            blend.srcColorBlendFactor =
+                desc.blend == Blend::Add ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ZERO;
+            blend.dstColorBlendFactor =
+                desc.blend == Blend::Add ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_SRC_COLOR;
+            blend.colorBlendOp = VK_BLEND_OP_ADD;
+            blend.srcAlphaBlendFactor = blend.srcColorBlendFactor;
+            blend.dstAlphaBlendFactor = blend.dstColorBlendFactor;
+            blend.alphaBlendOp = VK_BLEND_OP_ADD;
+        }
         blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     }

@@ -24,6 +24,13 @@ struct VertexInput {
     std::vector<VkVertexInputAttributeDescription> attributes;
 };
 
+/// Fixed-function blending of every colour attachment (none: the shader's output replaces it).
+enum class Blend {
+    None,
+    Add,       ///< target += output (ONE, ONE)
+    Multiply,  ///< target *= output (ZERO, SRC_COLOR)
+};
+
 struct GraphicsPipelineDesc {
     std::string vertexShader = "common/fullscreen.vert";
     std::string fragmentShader;
@@ -33,6 +40,9 @@ struct GraphicsPipelineDesc {
     VkCullModeFlags cull = VK_CULL_MODE_NONE;
     bool depthTest = false;
     bool depthWrite = false;
+    /// LESS_OR_EQUAL for standard depth; a reversed-depth rasteriser passes GREATER_OR_EQUAL.
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    Blend blend = Blend::None;
     std::vector<Binding> bindings;
     uint32_t pushConstantBytes = 0;
 };

@@ -1,9 +1,19 @@
 #include "vk/pipeline_library.hpp"
 
+#include <fmt/format.h>
+
 namespace vs::vk {
 
 const Pipeline& PipelineLibrary::graphics(const GraphicsPipelineDesc& desc) {
-    std::unique_ptr<Pipeline>& slot = pipelines_[desc.vertexShader + "+" + desc.fragmentShader];
+    // The attachment formats and the blend are part of the key: a pass that writes a host's
+    // target builds one pipeline per format the host uses.
+    std::string key = desc.vertexShader + "+" + desc.fragmentShader;
+    for (const VkFormat format : desc.colorFormats) {
+        key += fmt::format("|{}", static_cast<int>(format));
+    }
+    key += fmt::format("|depth {} {}|blend {}", static_cast<int>(desc.depthFormat),
+                       static_cast<int>(desc.depthCompare), static_cast<int>(desc.blend));
+    std::unique_ptr<Pipeline>& slot = pipelines_[key];
     if (!slot) {
         slot = std::make_unique<Pipeline>(context_, desc);
     }

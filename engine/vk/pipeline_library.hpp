@@ -14,7 +14,8 @@ class PipelineLibrary {
 public:
     explicit PipelineLibrary(Context& context) : context_(context) {}
 
-    /// The pipeline for `desc`, keyed by its shaders (descs with the same shaders must agree).
+    /// The pipeline for `desc`, keyed by its shaders, attachment formats and blend (descs that
+    /// agree on those must agree on the rest).
     const Pipeline& graphics(const GraphicsPipelineDesc& desc);
     const Pipeline& compute(const ComputePipelineDesc& desc);
     Context& context() { return context_; }

@@ -1,5 +1,5 @@
 // Per-frame constants (the "constant registers"): camera, light, shadow map and medium.
-// Mirrored field for field by engine/render/frame_uniforms.hpp (std140, vec4s only).
+// Mirrored field for field by engine/passes/frame_uniforms.hpp (std140, vec4s only).
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 cameraViewProjection;
     vec4 cameraPosition;  // xyz; w = zfar

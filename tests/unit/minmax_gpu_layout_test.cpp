@@ -59,14 +59,15 @@ TEST(MinmaxTreeAtlas, EveryLevelFitsWithoutOverlapAndTheShaderFindsIt) {
     }
 }
 
-TEST(MinmaxTreeAtlas, RefusesATreeAboveTheTextureLimitNamingTheFlags) {
+TEST(MinmaxTreeAtlas, RefusesATreeAboveTheTextureLimitNamingTheFields) {
     try {
         vs::passes::layoutTreeAtlas(3000, 4096);
         FAIL() << "a 4096 x 8192 atlas was accepted";
     } catch (const vs::Error& e) {
         const std::string message = e.what();
-        EXPECT_NE(message.find("--columns 3000"), std::string::npos) << message;
-        EXPECT_NE(message.find("--slices 4096"), std::string::npos) << message;
+        EXPECT_EQ(e.field(), "minmax.columns") << message;
+        EXPECT_EQ(e.value(), "3000") << message;
+        EXPECT_NE(message.find("minmax.slices = 4096"), std::string::npos) << message;
     }
 }
 

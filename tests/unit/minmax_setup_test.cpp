@@ -21,48 +21,50 @@ using vs::minmax::kPiD;
 using vs::minmax::kTwoPi;
 using vs::minmax::MinmaxSettings;
 
-void expectFlag(const MinmaxSettings& s, const std::string& flag) {
+// The error names the API field, and no command-line flag: a library caller has none.
+void expectField(const MinmaxSettings& s, const std::string& field) {
     try {
         vs::minmax::validateMinmaxSettings(s);
-        ADD_FAILURE() << "no error for " << flag;
+        ADD_FAILURE() << "no error for " << field;
     } catch (const vs::Error& e) {
-        EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
+        EXPECT_EQ(e.field(), field) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
     }
 }
 
-TEST(MinmaxSettings, ValidationNamesTheFlag) {
+TEST(MinmaxSettings, ValidationNamesTheField) {
     EXPECT_NO_THROW(vs::minmax::validateMinmaxSettings(MinmaxSettings{}));
     MinmaxSettings s;
     s.slices = 0;
-    expectFlag(s, "--slices");
+    expectField(s, "minmax.slices");
     s = {};
     s.slices = 4097;
-    expectFlag(s, "--slices");
+    expectField(s, "minmax.slices");
     s = {};
     s.columns = 4096;  // columns + 1 prefix-sum texels
-    expectFlag(s, "--columns");
+    expectField(s, "minmax.columns");
     s = {};
     s.terms = 17;
-    expectFlag(s, "--terms");
+    expectField(s, "minmax.terms");
     s = {};
     s.terms = 0;
     s.errorTarget = 0.0;
-    expectFlag(s, "--error-target");
+    expectField(s, "minmax.errorTarget");
     s = {};
     s.gridBeta = 4;
-    expectFlag(s, "--svd-grid");
+    expectField(s, "minmax.gridBeta");
     s = {};
     s.epipoleAngle = -0.1;
-    expectFlag(s, "--epipole-angle");
+    expectField(s, "minmax.epipoleAngle");
     s = {};
     s.maxIterations = 0;
-    expectFlag(s, "--max-iterations");
+    expectField(s, "minmax.maxIterations");
     s = {};
     s.betaTableSize = 1;
-    expectFlag(s, "betaTableSize");
+    expectField(s, "minmax.betaTableSize");
     s = {};
     s.fallbackSteps = 0;
-    expectFlag(s, "fallbackSteps");
+    expectField(s, "minmax.fallbackSteps");
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.5), 64u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(-0.7), 128u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.9), 256u);

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "options.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
         }
         return shaders();
     } catch (const vs::Error& e) {
-        fmt::print(stderr, "volshadow: error: {}\n", e.what());
+        fmt::print(stderr, "volshadow: error: {}\n", vs::cli::inFlagTerms(e));
         return vs::cli::kExitError;
     } catch (const std::exception& e) {
         fmt::print(stderr, "volshadow: unexpected error: {}\n", e.what());

@@ -1,6 +1,7 @@
 #include "options.hpp"
 
 #include <charconv>
+#include <map>
 
 #include "core/error.hpp"
 #include "default_scene.hpp"
@@ -31,19 +32,44 @@ uint32_t parseSide(const std::string& text, const std::string& whole) {
     return value;
 }
 
+// The API field each flag sets, for errors that the engine words in API terms.
+std::map<std::string, std::string>& flagsByField() {
+    static std::map<std::string, std::string> flags;
+    return flags;
+}
+
 }  // namespace
+
+std::string flagFor(const std::string& flag, const std::string& field,
+                    const std::string& otherField) {
+    flagsByField()[field] = flag;
+    if (!otherField.empty()) {
+        flagsByField()[otherField] = flag;
+    }
+    return flag;
+}
+
+std::string inFlagTerms(const vs::Error& error) {
+    const auto flag = flagsByField().find(error.field());
+    if (error.field().empty() || flag == flagsByField().end()) {
+        return error.what();
+    }
+    return fmt::format("{} {}: {}", flag->second, error.value(), error.problem());
+}
 
 void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command.add_option("scene", o.scenePath,
                        "glTF 2.0 scene (.gltf or .glb); default: the built-in colonnade scene");
-    command.add_option("--size", o.size, "output size WIDTHxHEIGHT")->capture_default_str();
+    command.add_option(flagFor("--size", "size"), o.size, "output size WIDTHxHEIGHT")
+        ->capture_default_str();
     command.add_option("--method", o.method, "raymarch | reference | minmax")
         ->check(CLI::IsMember({"raymarch", "reference", "minmax"}))
         ->capture_default_str();
-    command.add_option("--steps", o.settings.steps, "ray-march steps per camera ray")
+    command
+        .add_option(flagFor("--steps", "steps"), o.settings.steps, "ray-march steps per camera ray")
         ->capture_default_str();
     command
-        .add_option("--shadow-size", o.settings.shadowSize,
+        .add_option(flagFor("--shadow-size", "shadowSize"), o.settings.shadowSize,
                     "shadow map side in texels (each cube face for a point light)")
         ->capture_default_str();
     command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
@@ -56,7 +82,7 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->check(CLI::IsMember({"final", "scatter", "transmittance"}))
         ->capture_default_str();
     command
-        .add_option("--tolerance", o.settings.referenceTolerance,
+        .add_option(flagFor("--tolerance", "referenceTolerance"), o.settings.referenceTolerance,
                     "relative tolerance per ray of --method reference")
         ->capture_default_str();
     command
@@ -70,49 +96,51 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     const std::string mm = "Min-max method (--method minmax)";
     minmax::MinmaxSettings& m = o.settings.minmax;
     command
-        .add_option("--slices", m.slices,
+        .add_option(flagFor("--slices", "minmax.slices"), m.slices,
                     "rows of the rectified shadow map (epipolar slices), <= 4096")
         ->capture_default_str()
         ->group(mm);
-    command.add_option("--columns", m.columns, "light-angle columns of the rectified map, <= 4095")
+    command
+        .add_option(flagFor("--columns", "minmax.columns"), m.columns,
+                    "light-angle columns of the rectified map, <= 4095")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--terms", m.terms,
+        .add_option(flagFor("--terms", "minmax.terms"), m.terms,
                     "SVD terms N of the scattering tables; 0 = choose from --error-target")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--error-target", m.errorTarget,
+        .add_option(flagFor("--error-target", "minmax.errorTarget"), m.errorTarget,
                     "with --terms 0: the smallest N whose relative SVD residual is below this")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--svd-grid", m.gridBeta,
+        .add_option(flagFor("--svd-grid", "minmax.gridBeta", "minmax.gridGamma"), m.gridBeta,
                     "SVD sampling grid side (beta x gamma); 0 = from |g|: 64 up to 0.5, 128 up "
                     "to 0.8, 256 above")
         ->capture_default_str()
         ->group(mm)
         ->each([&m](const std::string&) { m.gridGamma = m.gridBeta; });
     command
-        .add_option("--epipole-angle", m.epipoleAngle,
+        .add_option(flagFor("--epipole-angle", "minmax.epipoleAngle"), m.epipoleAngle,
                     "radians: pixels this close to the epipole or anti-epipole are ray-marched")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--min-ray-span", m.minRaySpan,
+        .add_option(flagFor("--min-ray-span", "minmax.minRaySpan"), m.minRaySpan,
                     "pixels whose far-plane end is below this fraction of the column range are "
                     "ray-marched")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--tail-cells", m.tailCells,
+        .add_option(flagFor("--tail-cells", "minmax.tailCells"), m.tailCells,
                     "point and spot lights: pixels whose far-plane end is within this many SVD "
                     "grid cells of pi - beta are ray-marched (0: none)")
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--max-iterations", m.maxIterations,
+        .add_option(flagFor("--max-iterations", "minmax.maxIterations"), m.maxIterations,
                     "traversal steps per pixel; a pixel that reaches it is finished by a march "
                     "and counted")
         ->capture_default_str()

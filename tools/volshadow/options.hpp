@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/error.hpp"
 #include "render/render_settings.hpp"
 #include "scene/overrides.hpp"
 #include "scene/scene.hpp"
@@ -30,6 +31,13 @@ struct CommonOptions {
     std::optional<double> g, spotInner, spotOuter, yfov, znear, zfar;
     bool noMedium = false;
 };
+
+/// Registers that `flag` sets the API field `field` (and `otherField`) and returns `flag`.
+std::string flagFor(const std::string& flag, const std::string& field,
+                    const std::string& otherField = "");
+
+/// The error's message with the API field it names replaced by the flag that sets it.
+std::string inFlagTerms(const vs::Error& error);
 
 /// Adds the shared flags to `command`, documented for --help.
 void addCommonOptions(CLI::App& command, CommonOptions& options);

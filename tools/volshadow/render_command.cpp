@@ -121,7 +121,9 @@ RunFn addRenderCommand(CLI::App& app) {
                      "output image: .exr (linear float32, channels R,G,B) or .png "
                      "(tone-mapped, sRGB)")
         ->required();
-    command->add_option("--exposure", options->exposure, "exposure before the PNG tone curve")
+    command
+        ->add_option(flagFor("--exposure", "exposure"), options->exposure,
+                     "exposure before the PNG tone curve")
         ->capture_default_str();
     command->add_option("--timings", options->timings,
                         "write per-pass GPU times of the frame as JSON (after a warm-up frame)");

@@ -2,16 +2,6 @@
 
 namespace vs::fg {
 
-const char* toString(PassForm form) {
-    switch (form) {
-        case PassForm::Fragment:
-            return "fragment";
-        case PassForm::Compute:
-            return "compute";
-    }
-    return "unknown";
-}
-
 namespace detail {
 
 VkImageUsageFlags usageOf(const Access& use) {

@@ -72,8 +72,8 @@ const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
             if (!shadowed) {
                 if (scene.light.texture) {
                     fail(
-                        "{}: --method minmax: a projector texture on a scene without geometry "
-                        "is not supported yet",
+                        "{}: the min-max method: a projector texture on a scene without "
+                        "geometry is not supported yet",
                         scene.source);
                 }
                 return "minmax/rectify_spot_unshadowed.frag";
@@ -118,12 +118,11 @@ std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scen
     const uint32_t laneGroups =
         state->gpuTables ? state->gpuTables->sumChannels * state->gpuTables->groups : 0;
     if (state->textured && setup.slices * laneGroups > dx9::kMaxImageSide) {
-        fail(
-            "--slices {} with {} SVD terms: a spot light's per-row tables are slices x {} lane "
-            "groups (four terms each, per colour channel when they differ) = {} texels high, "
-            "above the {} a DX9-class texture allows; lower --slices or --terms",
-            setup.slices, state->tables->terms, laneGroups, setup.slices * laneGroups,
-            dx9::kMaxImageSide);
+        failField("minmax.slices", setup.slices,
+                  "with {} SVD terms a spot light's per-row tables are slices x {} lane groups "
+                  "(four terms each, per colour channel when they differ) = {} texels high, "
+                  "above the {} a DX9-class texture allows; lower minmax.slices or minmax.terms",
+                  state->tables->terms, laneGroups, setup.slices * laneGroups, dx9::kMaxImageSide);
     }
     state->atlas = layoutTreeAtlas(setup.columns, setup.slices);
     state->epipolePass = anyPixelMarched(scene, setup, state->tables, settings, width, height);

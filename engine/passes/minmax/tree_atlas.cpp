@@ -25,10 +25,11 @@ TreeAtlas layoutTreeAtlas(uint32_t columns, uint32_t slices) {
                        : glm::vec3(float(w), 2.0f * float(w), float(slices));
     a.atlasHeight = beside ? slices : 2 * slices;
     if (a.atlasHeight > dx9::kMaxImageSide) {
-        fail(
-            "--columns {} with --slices {}: the min-max tree needs a {} x {} texture, above the {} "
-            "a DX9-class texture allows; lower --columns to 2048 or --slices to 2048",
-            columns, slices, w, a.atlasHeight, dx9::kMaxImageSide);
+        failField("minmax.columns", columns,
+                  "with minmax.slices = {} the min-max tree needs a {} x {} texture, above the {} "
+                  "a DX9-class texture allows; lower minmax.columns to 2048 or minmax.slices to "
+                  "2048",
+                  slices, w, a.atlasHeight, dx9::kMaxImageSide);
     }
     a.origin.assign(a.width.size(), glm::uvec2(0));
     a.atlasWidth = columns;

@@ -1,8 +1,8 @@
-#include "render/frame_uniforms.hpp"
+#include "passes/frame_uniforms.hpp"
 
 #include <cmath>
 
-namespace vs::render {
+namespace vs::passes {
 
 glm::dmat4 cameraViewProjection(const scene::Camera& camera, double aspect) {
     const glm::dvec3 f = glm::normalize(camera.forward);
@@ -65,4 +65,4 @@ FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::LightPro
     return u;
 }
 
-}  // namespace vs::render
+}  // namespace vs::passes

@@ -8,7 +8,7 @@
 #include "scene/light_projection.hpp"
 #include "scene/scene.hpp"
 
-namespace vs::render {
+namespace vs::passes {
 
 // std140 with vec4s only, so the C++ layout is the GLSL layout.
 struct FrameUniforms {
@@ -37,4 +37,4 @@ FrameUniforms makeFrameUniforms(const scene::Scene& scene, const scene::LightPro
                                 uint32_t width, uint32_t height, uint32_t shadowSize,
                                 uint32_t marchSteps);
 
-}  // namespace vs::render
+}  // namespace vs::passes

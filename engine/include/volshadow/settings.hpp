@@ -1,0 +1,65 @@
+#pragma once
+// How the in-scattering is computed: the method, its form, and every setting of each method.
+// engine/minmax/README.md says what each min-max setting trades; docs/results.md measures it.
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "volshadow/types.hpp"
+
+namespace volshadow {
+
+/// Largest texture side the DX9-class fragment path allows (docs/dx9-profile.md).
+inline constexpr uint32_t kMaxTextureSide = 4096;
+/// Most SVD terms a table keeps (and the most terms == 0 may choose).
+inline constexpr uint32_t kMaxTerms = 16;
+
+/// Settings of the 1D min-max mipmap method (algorithm.md sections 4-9).
+struct MinmaxSettings {
+    /// Rows of the rectified map (epipolar slices), 1..4096. A spot light reads its light
+    /// factor T from the nearest row, and a projector texture needs the rows (docs/results.md).
+    uint32_t slices = 1024;
+    uint32_t columns = 1024;    ///< light-angle columns, 1..4095, any width
+    uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
+    double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)
+    /// terms == 0: the most terms the caller's tables can hold (a spot light's per-row sums
+    /// on the GPU must fit a 4096-texel height; set by the passes, not by a caller).
+    uint32_t automaticTermsCap = kMaxTerms;
+    /// SVD sampling grid (beta x gamma). 0 = chosen from the phase function's |g|: 64 for
+    /// |g| <= 0.5, 128 up to 0.8, 256 above.
+    uint32_t gridBeta = 0;
+    uint32_t gridGamma = 0;
+    uint32_t betaTableSize = 256;  ///< samples of each B_i over the frame's beta range
+    /// Radians: pixels with beta < epipoleAngle or pi - beta < epipoleAngle are ray-marched.
+    double epipoleAngle = 0.02;
+    /// Pixels whose ray, run to the far plane, would end before minRaySpan * columnMax
+    /// (gamma_end or h_end) are ray-marched too (engine/minmax/README.md, "Near the epipole").
+    double minRaySpan = 0.0625;
+    /// Point and spot lights: pixels whose far-plane end lies within tailCells SVD grid cells
+    /// (in gamma) of pi - beta are ray-marched too, where the grid's last cell cannot follow
+    /// the medium's attenuation (engine/minmax/README.md). 0 turns it off.
+    double tailCells = 1.0;
+    uint32_t maxIterations = 1024;  ///< traversal steps per pixel before the fallback march
+    uint32_t fallbackSteps = 64;    ///< steps of the march that finishes a bound-hit pixel
+};
+
+struct RaymarchSettings {
+    uint32_t steps = 256;  ///< equal steps per camera ray, one shadow-map lookup each
+};
+
+struct Settings {
+    Method method = Method::Minmax;
+    PassForm path = PassForm::Fragment;  ///< the form of every scattering pass
+    /// Per-pass overrides of `path`, by pass name ("rectify", "minmax scatter", ...).
+    std::map<std::string, PassForm> passForms;
+    RaymarchSettings raymarch;
+    MinmaxSettings minmax;
+};
+
+/// Throws volshadow::Error naming the field ("minmax.slices") of the first setting out of
+/// range, with the value and the range.
+void validate(const MinmaxSettings& settings);
+void validate(const RaymarchSettings& settings);
+
+}  // namespace volshadow

@@ -1,0 +1,182 @@
+#include "passes/host_io/host_io_passes.hpp"
+
+#include <array>
+
+#include <fmt/format.h>
+
+#include "passes/shadow_map/shadow_map_pass.hpp"
+#include "vk/pipeline.hpp"
+
+namespace vs::passes {
+
+namespace {
+
+constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr uint32_t kHostShadowBinding = 6;
+constexpr std::array<const char*, 6> kFaceNames{"+x", "-x", "+y", "-y", "+z", "-z"};
+
+}  // namespace
+
+fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& resources,
+                                 uint32_t width, uint32_t height, fg::ImageHandle hostDepth,
+                                 const fg::Access& hostUse, const HostDepthParams& params) {
+    fg::ImageHandle distance;
+    graph.addPass("host depth", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        b.read(hostDepth, hostUse);
+        distance = b.writeColor(
+            b.create("surface-distance",
+                     {.width = width, .height = height, .format = VK_FORMAT_R32_SFLOAT}),
+            0);
+        return [&resources, hostDepth, params](fg::PassContext& ctx) {
+            const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                {.fragmentShader = "host/host_depth.frag",
+                 .colorFormats = {VK_FORMAT_R32_SFLOAT},
+                 .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
+                 .pushConstantBytes = sizeof(HostDepthParams)});
+            vk::DescriptorWrites writes;
+            writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
+            writes.sampled(1, ctx.image(hostDepth).view, resources.nearest);
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            pipeline.bind(cmd);
+            pipeline.push(cmd, writes);
+            pipeline.pushConstants(cmd, params);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        };
+    });
+    return distance;
+}
+
+fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& resources,
+                                    const scene::LightProjection& projection, uint32_t size,
+                                    fg::ImageHandle hostShadow, const fg::Access& hostUse,
+                                    bool layered, VkBuffer uniforms, fg::ImageHandle target) {
+    fg::ImageHandle map = target;
+    for (uint32_t face = 0; face < projection.faces; ++face) {
+        const std::string name =
+            projection.faces == 6 ? fmt::format("host shadow {}", kFaceNames[face]) : "host shadow";
+        graph.addPass(name, fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            b.read(hostShadow, hostUse);
+            if (!map.valid()) {
+                map = b.create("shadow-map", shadowMapDesc(projection, size));
+            }
+            // Cleared to "no occluder": a texel no host layer sees keeps it.
+            map = b.writeColor(map, 0, fg::LoadOp::Clear,
+                               VkClearColorValue{{scene::kNoOccluder, 0.0f, 0.0f, 0.0f}}, 0, face);
+            HostFaceParams axes{};
+            if (projection.faces == 6) {
+                const scene::CubeFaceAxes& f = scene::kCubeFaces[face];
+                axes = {glm::vec4(glm::vec3(f.s), 0.0f), glm::vec4(glm::vec3(f.t), 0.0f),
+                        glm::vec4(glm::vec3(f.m), 0.0f), glm::vec4(0.0f)};
+            }
+            const uint32_t hostLayers = layered ? 6 : 1;
+            return [&resources, hostShadow, axes, hostLayers, uniforms](fg::PassContext& ctx) {
+                const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                    {.fragmentShader = "host/host_shadow.frag",
+                     .colorFormats = {VK_FORMAT_R32_SFLOAT},
+                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {kHostShadowBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                   kFragment}},
+                     .pushConstantBytes = sizeof(HostFaceParams)});
+                VkCommandBuffer cmd = ctx.commandBuffer();
+                pipeline.bind(cmd);
+                // One draw per host layer, each through a 2D view of it.
+                for (uint32_t layer = 0; layer < hostLayers; ++layer) {
+                    vk::DescriptorWrites writes;
+                    writes.uniformBuffer(0, resources.frameUniforms, 0,
+                                         resources.frameUniformBytes);
+                    writes.sampled(1, ctx.image(hostShadow).subresourceView(0, layer),
+                                   resources.nearest);
+                    writes.uniformBuffer(kHostShadowBinding, uniforms, 0, sizeof(HostShadowParams));
+                    pipeline.push(cmd, writes);
+                    HostFaceParams params = axes;
+                    params.layer.x = float(layer);
+                    pipeline.pushConstants(cmd, params);
+                    vkCmdDraw(cmd, 3, 1, 0, 0);
+                }
+            };
+        });
+    }
+    return map;
+}
+
+namespace {
+
+vk::GraphicsPipelineDesc outputPipeline(const char* shader, std::vector<VkFormat> formats,
+                                        vk::Blend blend) {
+    return {.fragmentShader = shader,
+            .colorFormats = std::move(formats),
+            .blend = blend,
+            .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
+            .pushConstantBytes = sizeof(HostOutputParams)};
+}
+
+}  // namespace
+
+void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
+                       fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
+                       fg::ImageHandle scatterTarget, fg::ImageHandle transmittanceTarget,
+                       VkFormat format, bool flipRows) {
+    graph.addPass("host output", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        if (!scatter.valid()) {
+            // No medium: nothing scatters and nothing is attenuated; the clears are the output.
+            (void)b.writeColor(scatterTarget, 0, fg::LoadOp::Clear, {{0.0f, 0.0f, 0.0f, 1.0f}});
+            (void)b.writeColor(transmittanceTarget, 1, fg::LoadOp::Clear,
+                               {{1.0f, 1.0f, 1.0f, 1.0f}});
+            return {};
+        }
+        b.read(scatter, fg::access::kSampledFragment);
+        b.read(surfaceDistance, fg::access::kSampledFragment);
+        (void)b.writeColor(scatterTarget, 0);
+        (void)b.writeColor(transmittanceTarget, 1);
+        const HostOutputParams params{glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f)};
+        return [&resources, scatter, surfaceDistance, format, params](fg::PassContext& ctx) {
+            const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                outputPipeline("host/host_output.frag", {format, format}, vk::Blend::None));
+            vk::DescriptorWrites writes;
+            writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
+            writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
+            writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            pipeline.bind(cmd);
+            pipeline.push(cmd, writes);
+            pipeline.pushConstants(cmd, params);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        };
+    });
+}
+
+void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,
+                          fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
+                          fg::ImageHandle colorTarget, VkFormat format, bool flipRows) {
+    graph.addPass(
+        "host composite", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            b.read(scatter, fg::access::kSampledFragment);
+            b.read(surfaceDistance, fg::access::kSampledFragment);
+            // The surface the host drew stays: the draws blend onto it.
+            (void)b.writeColor(colorTarget, 0, fg::LoadOp::Load);
+            const float flip = flipRows ? 1.0f : 0.0f;
+            return [&resources, scatter, surfaceDistance, format, flip](fg::PassContext& ctx) {
+                vk::DescriptorWrites writes;
+                writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
+                writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
+                writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+                VkCommandBuffer cmd = ctx.commandBuffer();
+                for (const vk::Blend blend : {vk::Blend::Multiply, vk::Blend::Add}) {
+                    const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                        outputPipeline("host/host_composite.frag", {format}, blend));
+                    const HostOutputParams params{
+                        glm::vec4(flip, blend == vk::Blend::Multiply ? 1.0f : 0.0f, 0.0f, 0.0f)};
+                    pipeline.bind(cmd);
+                    pipeline.push(cmd, writes);
+                    pipeline.pushConstants(cmd, params);
+                    vkCmdDraw(cmd, 3, 1, 0, 0);
+                }
+            };
+        });
+}
+
+}  // namespace vs::passes

@@ -1,0 +1,695 @@
+// The host-facing library (include/volshadow) on a device it did not create: every depth and
+// shadow-map convention a host may hand in gives the pixels of volshadow's own renderer on the
+// same scene; both ways in (the pass descriptions a host graph schedules, and record()) give
+// the same pixels; missing device extensions and features, and bad fields, are refused by
+// name; the host's allocation callbacks are used for everything volshadow creates.
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include "gpu/gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "passes/camera/camera_pass.hpp"
+#include "passes/gpu_scene.hpp"
+#include "render/renderer.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/light_projection.hpp"
+#include "support/host_raster.hpp"
+#include "vk/device_requirements.hpp"
+#include "volshadow/volshadow.hpp"
+
+namespace vs::test {
+namespace {
+
+using volshadow::DepthConvention;
+using volshadow::DepthKind;
+
+constexpr uint32_t kWidth = 64;
+constexpr uint32_t kHeight = 48;
+constexpr uint32_t kShadowSize = 256;
+constexpr uint32_t kSteps = 64;
+
+volshadow::Mat4 toArray(const glm::dmat4& m) {
+    volshadow::Mat4 out{};
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            out[size_t(c * 4 + r)] = float(m[c][r]);
+        }
+    }
+    return out;
+}
+
+volshadow::Vec3 toArray(const glm::dvec3& v) {
+    return {float(v.x), float(v.y), float(v.z)};
+}
+
+/// The host in these tests: the shared validated context, handed over as if a host made it.
+struct HostDeviceState {
+    vk::RequiredFeatureChain features;  // what vk::Context enables, as a host would chain it
+    volshadow::HostDevice device;
+};
+
+std::unique_ptr<HostDeviceState> hostDeviceOf(vk::Context& context) {
+    auto state = std::make_unique<HostDeviceState>();
+    state->device = {.instance = context.instance(),
+                     .physicalDevice = context.physicalDevice(),
+                     .device = context.device(),
+                     .queue = context.queue(),
+                     .queueFamily = context.queueFamily(),
+                     .allocator = nullptr,
+                     .enabledExtensions = vk::requiredDeviceExtensions(),
+                     .enabledFeatures = &state->features.features};
+    return state;
+}
+
+/// A convention a host may render its depth buffer and shadow map in.
+struct Convention {
+    const char* name;
+    DepthKind kind = DepthKind::HardwareDepth;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    DepthConvention depth = DepthConvention::Standard;
+    bool infiniteFar = false;  ///< reversed only: the far plane at infinity
+    bool glStyle = false;      ///< a projection with [1][1] > 0: rows bottom to top
+    VkFormat shadowFormat = VK_FORMAT_D32_SFLOAT;
+    DepthConvention shadow = DepthConvention::Standard;
+};
+
+glm::dmat4 viewOf(const scene::Camera& camera) {
+    return glm::lookAt(camera.position, camera.position + camera.forward, camera.up);
+}
+
+// A perspective in Vulkan clip space (y down) with depth in [0, 1] in the convention asked.
+glm::dmat4 projectionOf(const scene::Camera& camera, double aspect, const Convention& c) {
+    const double t = std::tan(camera.yfov / 2.0);
+    const double n = camera.znear;
+    const double f = camera.zfar;
+    glm::dmat4 p(0.0);
+    p[0][0] = 1.0 / (aspect * t);
+    p[1][1] = (c.glStyle ? 1.0 : -1.0) / t;
+    p[2][3] = -1.0;
+    if (c.depth == DepthConvention::Standard) {
+        p[2][2] = f / (n - f);
+        p[3][2] = n * f / (n - f);
+    } else if (c.infiniteFar) {
+        p[2][2] = 0.0;
+        p[3][2] = n;
+    } else {
+        p[2][2] = n / (f - n);
+        p[3][2] = n * f / (f - n);
+    }
+    return p;
+}
+
+// The light's matrices as volshadow lays its own map out, in the shadow convention asked:
+// a host that renders its map like this gets an exact copy. A perspective map's near plane
+// moves out to a hundredth of its range, as a host would place it: volshadow's own map
+// stores distances, and at its near/far of 1e-5 a standard-Z D32 map keeps only about
+// 1e5 * 6e-8 = 0.6% of a distance (the spot's scatter then differs by 1.4% in rel. L1).
+std::vector<glm::mat4> shadowMatrices(const scene::LightProjection& projection,
+                                      DepthConvention convention) {
+    std::vector<glm::mat4> out;
+    for (uint32_t face = 0; face < projection.faces; ++face) {
+        glm::dmat4 m(projection.viewProjection[face]);
+        if (projection.type != scene::LightType::Directional) {
+            const double f = projection.depthRange;
+            const double n = 0.01 * f;
+            for (int col = 0; col < 4; ++col) {
+                m[col][2] = f / (f - n) * m[col][3];
+            }
+            m[3][2] -= f * n / (f - n);
+        }
+        if (convention == DepthConvention::Reversed) {
+            // depth' = 1 - depth: z' = w - z.
+            glm::dmat4 flip(1.0);
+            flip[2][2] = -1.0;
+            flip[3][2] = 1.0;
+            m = flip * m;
+        }
+        out.emplace_back(m);
+    }
+    return out;
+}
+
+struct HostFrame {
+    FloatImage scatter;
+    FloatImage transmittance;
+    FloatImage color;  ///< HostOptions::compositeOver
+    std::vector<std::string> passes;
+};
+
+enum class Way { Record, Plan };
+
+/// How a test's host hands its frame over.
+struct HostOptions {
+    Way way = Way::Record;
+    /// Changes the inputs before update(): the error tests break one field.
+    std::function<void(volshadow::FrameInputs&)> tweak;
+    const VkAllocationCallbacks* allocator = nullptr;
+    /// Composite into an RGBA16F colour target filled with this radiance (HostFrame::color)
+    /// instead of writing the two images.
+    std::optional<glm::vec3> compositeOver;
+};
+
+/// A host graph in a few lines: allocates the intermediates, places a barrier before each
+/// use the plan lists, and records the passes in order.
+void recordPlan(vk::Context& context, VkCommandBuffer cmd, const volshadow::FramePlan& plan,
+                const std::map<std::string, volshadow::ImageBinding>& hostImages,
+                std::vector<std::unique_ptr<vk::Image>>& intermediates) {
+    std::vector<volshadow::ImageBinding> bindings(plan.resources.size());
+    std::vector<volshadow::ImageState> state(plan.resources.size());
+    for (size_t i = 0; i < plan.resources.size(); ++i) {
+        const volshadow::ResourceDescription& r = plan.resources[i];
+        state[i] = r.initial;
+        if (r.role == volshadow::ResourceRole::Intermediate) {
+            intermediates.push_back(
+                std::make_unique<vk::Image>(context,
+                                            vk::ImageDesc{.width = r.width,
+                                                          .height = r.height,
+                                                          .format = r.format,
+                                                          .mipLevels = r.mipLevels,
+                                                          .layers = r.layers,
+                                                          .cube = r.cube},
+                                            r.usage));
+            const vk::PhysicalImage made = intermediates.back()->physical();
+            bindings[i] = {made.image, made.view, made.subresourceViews};
+            state[i] = {};
+        } else if (r.role != volshadow::ResourceRole::Persistent) {
+            bindings[i] = hostImages.at(r.name);
+        } else {
+            bindings[i] = {r.image, VK_NULL_HANDLE};
+        }
+    }
+    const auto transition = [&](size_t i, const volshadow::ImageState& to, bool write) {
+        volshadow::ImageState& from = state[i];
+        const bool wrote = (from.access & vk::kWriteAccessMask) != 0;
+        if (from.layout == to.layout && !wrote && !write) {
+            from.stage |= to.stage;
+            from.access |= to.access;
+            return;
+        }
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.srcStageMask = from.stage;
+        b.srcAccessMask = from.access & vk::kWriteAccessMask;
+        b.dstStageMask = to.stage;
+        b.dstAccessMask = to.access;
+        b.oldLayout = from.layout;
+        b.newLayout = to.layout;
+        b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = bindings[i].image;
+        b.subresourceRange = {vk::aspectOf(plan.resources[i].format), 0, VK_REMAINING_MIP_LEVELS, 0,
+                              VK_REMAINING_ARRAY_LAYERS};
+        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dependency.imageMemoryBarrierCount = 1;
+        dependency.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+        from = to;
+    };
+    for (const volshadow::PassDescription& pass : plan.passes) {
+        for (const volshadow::ResourceUse& use : pass.uses) {
+            transition(use.resource, {use.stage, use.access, use.layout}, use.write);
+        }
+        pass.record(cmd, bindings);
+    }
+    for (size_t i = 0; i < plan.resources.size(); ++i) {
+        if (plan.resources[i].role != volshadow::ResourceRole::Intermediate) {
+            transition(i, plan.resources[i].final, false);
+        }
+    }
+}
+
+HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const Convention& c,
+                            const volshadow::Settings& settings, const HostOptions& options = {}) {
+    const passes::GpuScene gpu(context, s);
+    const scene::LightProjection lightProjection = scene::makeLightProjection(s);
+    const double aspect = double(kWidth) / double(kHeight);
+    const glm::dmat4 view = viewOf(s.camera);
+    const glm::dmat4 projection = projectionOf(s.camera, aspect, c);
+    const bool reversed = c.depth == DepthConvention::Reversed;
+
+    // The host's depth input.
+    std::unique_ptr<vk::Image> depth;
+    if (c.kind == DepthKind::HardwareDepth) {
+        const glm::mat4 viewProjection(projection * view);
+        depth = rasterDepth(context, gpu, {&viewProjection, 1}, kWidth, kHeight, c.depthFormat,
+                            reversed);
+    } else {
+        // A linear input, as a host's G-buffer would hold it: the D32 buffer's depths
+        // unprojected on the CPU to eye distances or view depths, 0 where nothing was drawn.
+        const glm::mat4 viewProjection(projection * view);
+        const std::unique_ptr<vk::Image> hardware = rasterDepth(
+            context, gpu, {&viewProjection, 1}, kWidth, kHeight, VK_FORMAT_D32_SFLOAT, reversed);
+        const std::vector<float> d = vk::readbackFloats(context, *hardware, hostDepthReadable());
+        const glm::dmat4 inverse = glm::inverse(projection);
+        std::vector<float> linear(d.size(), 0.0f);
+        for (uint32_t y = 0; y < kHeight; ++y) {
+            for (uint32_t x = 0; x < kWidth; ++x) {
+                const size_t i = size_t(y) * kWidth + x;
+                if (d[i] == (reversed ? 0.0f : 1.0f)) {
+                    continue;
+                }
+                const glm::dvec4 q =
+                    inverse * glm::dvec4(2.0 * (x + 0.5) / kWidth - 1.0,
+                                         2.0 * (y + 0.5) / kHeight - 1.0, d[i], 1.0);
+                const glm::dvec3 p = glm::dvec3(q) / q.w;
+                linear[i] = float(c.kind == DepthKind::EyeDistance ? glm::length(p) : -p.z);
+            }
+        }
+        depth = std::make_unique<vk::Image>(
+            context, vk::ImageDesc{.width = kWidth, .height = kHeight, .format = c.depthFormat},
+            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+        vk::uploadImage(context, *depth, std::as_bytes(std::span(linear)), hostDepthReadable());
+    }
+    const std::vector<glm::mat4> shadowVps = shadowMatrices(lightProjection, c.shadow);
+    const std::unique_ptr<vk::Image> shadow =
+        s.hasGeometry() ? rasterDepth(context, gpu, shadowVps, kShadowSize, kShadowSize,
+                                      c.shadowFormat, c.shadow == DepthConvention::Reversed)
+                        : nullptr;
+
+    const std::unique_ptr<HostDeviceState> host = hostDeviceOf(context);
+    host->device.allocator = options.allocator;
+    const std::unique_ptr<volshadow::Volumetrics> volumetrics =
+        volshadow::Volumetrics::create({.device = host->device, .framesInFlight = 2});
+    volshadow::FrameInputs in;
+    in.camera = {toArray(view), toArray(projection), float(s.camera.znear), float(s.camera.zfar)};
+    in.depth = {.kind = c.kind,
+                .convention = c.depth,
+                .format = c.depthFormat,
+                .width = kWidth,
+                .height = kHeight,
+                .layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const scene::Light& l = s.light;
+    in.light = {.type = l.type,
+                .position = toArray(l.position),
+                .direction = toArray(l.direction),
+                .up = toArray(l.up),
+                .intensity = toArray(l.intensity),
+                .innerConeAngle = float(l.innerConeAngle),
+                .outerConeAngle = float(l.outerConeAngle)};
+    in.shadowMap.present = shadow != nullptr;
+    in.shadowMap.format = c.shadowFormat;
+    in.shadowMap.size = kShadowSize;
+    in.shadowMap.convention = c.shadow;
+    for (size_t k = 0; k < shadowVps.size(); ++k) {
+        in.shadowMap.viewProjection[k] = toArray(glm::dmat4(shadowVps[k]));
+    }
+    if (s.medium) {
+        in.medium = volshadow::MediumInput{toArray(s.medium->sigmaS), toArray(s.medium->sigmaA),
+                                           float(s.medium->g)};
+    }
+    in.settings = settings;
+    in.output = {.mode = volshadow::OutputMode::Images,
+                 .format = VK_FORMAT_R32G32B32A32_SFLOAT,
+                 .finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    if (options.compositeOver) {
+        in.output = {.mode = volshadow::OutputMode::CompositeIntoColor,
+                     .format = VK_FORMAT_R16G16B16A16_SFLOAT};
+    }
+    if (options.tweak) {
+        options.tweak(in);
+    }
+    const uint32_t slot = 1;
+    volumetrics->update(slot, in);
+
+    const vk::ImageDesc outputDesc{.width = kWidth, .height = kHeight};
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    vk::Image scatter(context, outputDesc, usage);
+    vk::Image transmittance(context, outputDesc, usage);
+    vk::Image color(context,
+                    {.width = kWidth, .height = kHeight, .format = VK_FORMAT_R16G16B16A16_SFLOAT},
+                    usage | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    if (options.compositeOver) {
+        const glm::vec3 over = *options.compositeOver;
+        std::vector<uint16_t> texels;
+        for (size_t i = 0; i < size_t(kWidth) * kHeight; ++i) {
+            for (float v : {over.x, over.y, over.z, 1.0f}) {
+                texels.push_back(uint16_t(glm::packHalf1x16(v)));
+            }
+        }
+        vk::uploadImage(context, color, std::as_bytes(std::span(texels)),
+                        vk::access::kColorAttachment);
+    }
+    const volshadow::FrameImages images{
+        .depth = {depth->handle(), depth->view()},
+        .shadowMap = shadow ? volshadow::ImageBinding{shadow->handle(), shadow->view(),
+                                                      shadow->physical().subresourceViews}
+                            : volshadow::ImageBinding{},
+        .scatter = {scatter.handle(), scatter.view()},
+        .transmittance = {transmittance.handle(), transmittance.view()},
+        .color = {color.handle(), color.view()}};
+    std::vector<std::unique_ptr<vk::Image>> intermediates;
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        if (options.way == Way::Record) {
+            volumetrics->record(cmd, slot, images);
+            return;
+        }
+        recordPlan(context, cmd, volumetrics->plan(slot),
+                   {{"host-depth", images.depth},
+                    {"host-shadow-map", images.shadowMap},
+                    {"host-scatter", images.scatter},
+                    {"host-transmittance", images.transmittance},
+                    {"host-color", images.color}},
+                   intermediates);
+    });
+    const vk::Access written{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, "host-output"};
+    const auto rgb = [](const std::vector<float>& rgba) {
+        FloatImage image = FloatImage::make(kWidth, kHeight, {"R", "G", "B"});
+        for (size_t i = 0; i < size_t(kWidth) * kHeight; ++i) {
+            for (size_t ch = 0; ch < 3; ++ch) {
+                image.data[i * 3 + ch] = rgba[i * 4 + ch];
+            }
+        }
+        return image;
+    };
+    HostFrame out;
+    if (options.compositeOver) {
+        const std::vector<std::byte> bytes =
+            vk::readbackImage(context, color, vk::access::kColorAttachment);
+        std::vector<float> rgba(bytes.size() / 2);
+        for (size_t i = 0; i < rgba.size(); ++i) {
+            uint16_t half = 0;
+            std::memcpy(&half, bytes.data() + 2 * i, 2);
+            rgba[i] = glm::unpackHalf1x16(half);
+        }
+        out.color = rgb(rgba);
+    } else {
+        out.scatter = rgb(vk::readbackFloats(context, scatter, written));
+        out.transmittance = rgb(vk::readbackFloats(context, transmittance, written));
+    }
+    out.passes = volumetrics->report(slot).passes;
+    return out;
+}
+
+render::RenderSettings ownSettings(render::Aov aov) {
+    render::RenderSettings r;
+    r.width = kWidth;
+    r.height = kHeight;
+    r.method = render::Method::Raymarch;
+    r.steps = kSteps;
+    r.shadowSize = kShadowSize;
+    r.aov = aov;
+    return r;
+}
+
+volshadow::Settings raymarchSettings() {
+    volshadow::Settings s;
+    s.method = volshadow::Method::Raymarch;
+    s.raymarch.steps = kSteps;
+    return s;
+}
+
+/// Min-max with the ray march's step count: the epipole march near the light uses it, as the
+/// own renderer's does.
+volshadow::Settings minmaxSettings() {
+    volshadow::Settings s = raymarchSettings();
+    s.method = volshadow::Method::Minmax;
+    return s;
+}
+
+scene::Scene shipped(const char* name) {
+    return scene::loadScene(std::string(VOLSHADOW_TEST_DIR) + "/../scenes/" + name);
+}
+
+class HostApi : public GpuTest {};
+
+TEST_F(HostApi, StandardD32MatchesTheOwnRendererOnEveryLight) {
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        render::Renderer renderer(context(), s);
+        const FloatImage own = renderer.render(ownSettings(render::Aov::Scatter)).image;
+        const FloatImage ownT = renderer.render(ownSettings(render::Aov::Transmittance)).image;
+        const HostFrame host = renderThroughHost(context(), s, {"d32"}, raymarchSettings());
+        EXPECT_EQ(countNonFinite(host.scatter), 0u);
+        const ImageDiff diff = compareImages(host.scatter, own);
+        const ImageDiff diffT = compareImages(host.transmittance, ownT);
+        std::cout << name << ": host vs own scatter rel L1 " << diff.relativeL1 << " max "
+                  << diff.maxAbs << ", transmittance rel L1 " << diffT.relativeL1 << "\n";
+        EXPECT_LT(diff.relativeL1, 1.5e-4) << name;   // 4.4e-5 measured (window_room), 3x
+        EXPECT_LT(diffT.relativeL1, 1.5e-5) << name;  // 3.8e-6 measured (canopy), 4x
+    }
+}
+
+/// The rows of a host image rendered with a GL-style projection, in Vulkan's order.
+FloatImage flippedRows(const FloatImage& image) {
+    FloatImage out = image;
+    const size_t row = size_t(image.width) * image.channels.size();
+    for (uint32_t y = 0; y < image.height; ++y) {
+        std::copy_n(image.data.begin() + std::ptrdiff_t(y * row), row,
+                    out.data.begin() + std::ptrdiff_t((image.height - 1 - y) * row));
+    }
+    return out;
+}
+
+struct ConventionCase {
+    Convention convention;
+    double scatterBound;  ///< rel. L1 against standard D32; each from its measured error
+};
+
+TEST_F(HostApi, EveryDepthConventionGivesTheSamePixels) {
+    using DC = DepthConvention;
+    // Bounds from the measured rel. L1 against standard D32 (printed below). Float formats
+    // differ by rounding and by edge pixels (a GL-style matrix flips the raster's top-left
+    // rule; canopy's 8.3e-5 is the worst): 2.5e-4, 3x headroom. D16 camera depth keeps
+    // 1/65536 of the depth range (0.17% to 0.24% measured): 5e-3, 2x headroom. The shadow
+    // conventions change stored distances far below the comparison's bias (0 measured).
+    constexpr double kFloat = 2.5e-4;
+    constexpr double kD16 = 5e-3;
+    const std::vector<ConventionCase> cases{
+        {{"d32-reversed", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT, DC::Reversed}, kFloat},
+        {{"d32-reversed-infinite", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT, DC::Reversed,
+          true},
+         kFloat},
+        {{"d32s8", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT_S8_UINT}, kFloat},
+        {{"x8d24", DepthKind::HardwareDepth, VK_FORMAT_X8_D24_UNORM_PACK32}, kFloat},
+        {{"d24s8-reversed", DepthKind::HardwareDepth, VK_FORMAT_D24_UNORM_S8_UINT, DC::Reversed},
+         kFloat},
+        {{"d16", DepthKind::HardwareDepth, VK_FORMAT_D16_UNORM}, kD16},
+        {{"d16-reversed", DepthKind::HardwareDepth, VK_FORMAT_D16_UNORM, DC::Reversed}, kD16},
+        {{"gl-style", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT, DC::Standard, false, true},
+         kFloat},
+        {{"eye-distance-r32f", DepthKind::EyeDistance, VK_FORMAT_R32_SFLOAT}, kFloat},
+        {{"view-depth-r32f", DepthKind::ViewDepth, VK_FORMAT_R32_SFLOAT}, kFloat},
+        {{"shadow-reversed", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT, DC::Standard, false,
+          false, VK_FORMAT_D32_SFLOAT, DC::Reversed},
+         kFloat},
+        {{"shadow-d16", DepthKind::HardwareDepth, VK_FORMAT_D32_SFLOAT, DC::Standard, false, false,
+          VK_FORMAT_D16_UNORM},
+         kD16},
+    };
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        const HostFrame base = renderThroughHost(context(), s, {"d32"}, raymarchSettings());
+        for (const ConventionCase& k : cases) {
+            HostFrame frame = renderThroughHost(context(), s, k.convention, raymarchSettings());
+            if (k.convention.glStyle) {
+                frame.scatter = flippedRows(frame.scatter);
+                frame.transmittance = flippedRows(frame.transmittance);
+            }
+            EXPECT_EQ(countNonFinite(frame.scatter), 0u);
+            EXPECT_EQ(countNonFinite(frame.transmittance), 0u);
+            const ImageDiff diff = compareImages(frame.scatter, base.scatter);
+            const ImageDiff diffT = compareImages(frame.transmittance, base.transmittance);
+            std::cout << name << " " << k.convention.name << ": scatter rel L1 " << diff.relativeL1
+                      << " max " << diff.maxAbs << ", transmittance rel L1 " << diffT.relativeL1
+                      << "\n";
+            EXPECT_LT(diff.relativeL1, k.scatterBound) << name << " " << k.convention.name;
+            EXPECT_LT(diffT.relativeL1, k.scatterBound) << name << " " << k.convention.name;
+        }
+    }
+}
+
+TEST_F(HostApi, BothWaysInGiveTheSamePixelsAndThePlanDescribesEveryUse) {
+    const volshadow::Settings minmax = minmaxSettings();
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        for (const volshadow::Settings& settings : {raymarchSettings(), minmax}) {
+            const HostFrame recorded = renderThroughHost(context(), s, {"d32"}, settings);
+            const HostFrame planned =
+                renderThroughHost(context(), s, {"d32"}, settings, {.way = Way::Plan});
+            // The same pass functions on the same inputs: only the barriers differ.
+            EXPECT_EQ(compareImages(planned.scatter, recorded.scatter).maxAbs, 0.0) << name;
+            EXPECT_EQ(compareImages(planned.transmittance, recorded.transmittance).maxAbs, 0.0)
+                << name;
+            EXPECT_EQ(planned.passes, recorded.passes);
+        }
+    }
+}
+
+TEST_F(HostApi, MinmaxThroughTheHostMatchesTheOwnRenderer) {
+    const volshadow::Settings minmax = minmaxSettings();
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        render::Renderer renderer(context(), s);
+        render::RenderSettings r = ownSettings(render::Aov::Scatter);
+        r.method = render::Method::Minmax;
+        const FloatImage own = renderer.render(r).image;
+        const HostFrame host = renderThroughHost(context(), s, {"d32"}, minmax);
+        EXPECT_EQ(countNonFinite(host.scatter), 0u);
+        const ImageDiff diff = compareImages(host.scatter, own);
+        std::cout << name << ": minmax host vs own scatter rel L1 " << diff.relativeL1 << " max "
+                  << diff.maxAbs << " at " << diff.worstX << "," << diff.worstY << "\n";
+        EXPECT_LT(diff.relativeL1, 1.5e-4) << name;  // as the ray march's bound above
+    }
+}
+
+/// Expects update() with one field broken to throw volshadow::Error naming that field.
+void expectFieldError(vk::Context& context, const scene::Scene& s, const std::string& field,
+                      const std::function<void(volshadow::FrameInputs&)>& tweak) {
+    try {
+        renderThroughHost(context, s, {"d32"}, raymarchSettings(), {.tweak = tweak});
+        ADD_FAILURE() << field << ": no error";
+    } catch (const volshadow::Error& e) {
+        EXPECT_EQ(e.field(), field) << e.what();
+        EXPECT_FALSE(e.problem().empty()) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos)
+            << "a command-line flag in an API error: " << e.what();
+    }
+}
+
+TEST_F(HostApi, BadFieldsAreRefusedByName) {
+    const scene::Scene spot = shipped("colonnade.gltf");
+    using In = volshadow::FrameInputs;
+    expectFieldError(context(), spot, "minmax.slices", [](In& in) {
+        in.settings.method = volshadow::Method::Minmax;
+        in.settings.minmax.slices = 0;
+    });
+    expectFieldError(context(), spot, "settings.raymarch.steps",
+                     [](In& in) { in.settings.raymarch.steps = 0; });
+    expectFieldError(context(), spot, "camera.projection",
+                     [](In& in) { in.camera.projection[0] *= 2.0f; });
+    expectFieldError(context(), spot, "camera.view", [](In& in) { in.camera.view[0] = 2.0f; });
+    expectFieldError(context(), spot, "depth.format",
+                     [](In& in) { in.depth.format = VK_FORMAT_R8G8B8A8_UNORM; });
+    expectFieldError(context(), spot, "light.outerConeAngle",
+                     [](In& in) { in.light.outerConeAngle = 1.55f; });
+    expectFieldError(context(), spot, "light.direction", [](In& in) {
+        in.light.direction = {0, 0, 0};
+    });
+    expectFieldError(context(), spot, "medium.g", [](In& in) { in.medium->g = 1.5f; });
+    expectFieldError(context(), spot, "shadowMap.size", [](In& in) { in.shadowMap.size = 3; });
+    expectFieldError(context(), spot, "output.format",
+                     [](In& in) { in.output.format = VK_FORMAT_D32_SFLOAT; });
+}
+
+TEST_F(HostApi, AMissingExtensionOrFeatureIsNamed) {
+    const std::unique_ptr<HostDeviceState> host = hostDeviceOf(context());
+    const std::vector<const char*> none;
+    volshadow::HostDevice noExtension = host->device;
+    noExtension.enabledExtensions = none;
+    try {
+        (void)volshadow::Volumetrics::create({.device = noExtension});
+        ADD_FAILURE() << "no error without the push-descriptor extension";
+    } catch (const volshadow::Error& e) {
+        EXPECT_NE(std::string(e.what()).find(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME),
+                  std::string::npos)
+            << e.what();
+    }
+    vk::RequiredFeatureChain features;
+    features.v13.synchronization2 = VK_FALSE;
+    volshadow::HostDevice noFeature = host->device;
+    noFeature.enabledFeatures = &features.features;
+    try {
+        (void)volshadow::Volumetrics::create({.device = noFeature});
+        ADD_FAILURE() << "no error without synchronization2";
+    } catch (const volshadow::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("synchronization2"), std::string::npos) << e.what();
+    }
+}
+
+/// Allocation callbacks that count what is outstanding.
+struct CountingAllocator {
+    std::atomic<int64_t> allocations{0};
+    std::atomic<int64_t> outstanding{0};
+    VkAllocationCallbacks callbacks{};
+
+    CountingAllocator() {
+        callbacks.pUserData = this;
+        callbacks.pfnAllocation = [](void* user, size_t size, size_t alignment,
+                                     VkSystemAllocationScope) -> void* {
+            auto* self = static_cast<CountingAllocator*>(user);
+            ++self->allocations;
+            ++self->outstanding;
+            return std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+        };
+        callbacks.pfnReallocation = [](void* user, void* original, size_t size, size_t alignment,
+                                       VkSystemAllocationScope) -> void* {
+            auto* self = static_cast<CountingAllocator*>(user);
+            if (size == 0) {
+                if (original) {
+                    --self->outstanding;
+                }
+                std::free(original);
+                return nullptr;
+            }
+            // The old size is unknown here: a moving reallocation copies via realloc.
+            void* moved = std::realloc(original, size);
+            if (moved && reinterpret_cast<uintptr_t>(moved) % alignment != 0) {
+                void* aligned =
+                    std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+                std::memcpy(aligned, moved, size);
+                std::free(moved);
+                moved = aligned;
+            }
+            if (!original && moved) {
+                ++self->allocations;
+                ++self->outstanding;
+            }
+            return moved;
+        };
+        callbacks.pfnFree = [](void* user, void* memory) {
+            if (memory) {
+                --static_cast<CountingAllocator*>(user)->outstanding;
+            }
+            std::free(memory);
+        };
+    }
+};
+
+TEST_F(HostApi, TheHostsAllocatorServesEverythingAndGetsItAllBack) {
+    CountingAllocator counting;
+    const volshadow::Settings minmax = minmaxSettings();
+    const HostFrame frame = renderThroughHost(context(), shipped("colonnade.gltf"), {"d32"}, minmax,
+                                              {.allocator = &counting.callbacks});
+    EXPECT_EQ(countNonFinite(frame.scatter), 0u);
+    std::cout << "host allocator: " << counting.allocations << " allocations\n";
+    EXPECT_GT(counting.allocations.load(), 0);
+    EXPECT_EQ(counting.outstanding.load(), 0);
+}
+
+TEST_F(HostApi, TheCompositeIntoTheHostsColourIsSurfaceTimesTransmittancePlusScatter) {
+    const glm::vec3 surface(0.25f, 0.5f, 1.0f);
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        for (const volshadow::Settings& settings : {raymarchSettings(), minmaxSettings()}) {
+            const HostFrame images = renderThroughHost(context(), s, {"d32"}, settings);
+            for (Way way : {Way::Record, Way::Plan}) {
+                const HostFrame composite = renderThroughHost(
+                    context(), s, {"d32"}, settings, {.way = way, .compositeOver = surface});
+                EXPECT_EQ(countNonFinite(composite.color), 0u);
+                FloatImage expected = images.scatter;
+                for (size_t i = 0; i < expected.data.size(); ++i) {
+                    expected.data[i] += surface[int(i % 3)] * images.transmittance.data[i];
+                }
+                const ImageDiff diff = compareImages(composite.color, expected);
+                std::cout << name << ": composite rel L1 " << diff.relativeL1 << " max "
+                          << diff.maxAbs << "\n";
+                // Two blended draws each round to RGBA16F (11 bits, a mean rounding of about
+                // 2^-12 = 2.4e-4 relative each): 5e-4 to 6.6e-4 measured; 1.5e-3, 2.3x.
+                EXPECT_LT(diff.relativeL1, 1.5e-3) << name;
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace vs::test
