@@ -47,7 +47,7 @@ file(GLOB gpu_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp")
 list(FILTER gpu_sources EXCLUDE REGEX "gpu_main\\.cpp$")
 add_executable(volshadow_gpu_tests ${gpu_sources} "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
 target_link_libraries(volshadow_gpu_tests PRIVATE
-  volshadow_engine volshadow_test_support volshadow_test_shaders GTest::gtest
+  volshadow_engine volshadow_test_support volshadow_host_stand_in volshadow_test_shaders GTest::gtest
   volshadow_warnings)
 target_include_directories(volshadow_gpu_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_gpu_tests PRIVATE

@@ -22,7 +22,7 @@
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/light_projection.hpp"
-#include "support/host_raster.hpp"
+#include "host_stand_in/host_raster.hpp"
 #include "vk/device_requirements.hpp"
 #include "volshadow/volshadow.hpp"
 
@@ -31,6 +31,8 @@ namespace {
 
 using volshadow::DepthConvention;
 using volshadow::DepthKind;
+using host_stand_in::hostDepthReadable;
+using host_stand_in::rasterDepth;
 
 constexpr uint32_t kWidth = 64;
 constexpr uint32_t kHeight = 48;

@@ -7,3 +7,10 @@ target_link_libraries(volshadow-bench PRIVATE volshadow_engine CLI11::CLI11 vols
 if(VOLSHADOW_TIDY_COMMAND)
   set_target_properties(volshadow-bench PROPERTIES CXX_CLANG_TIDY "${VOLSHADOW_TIDY_COMMAND}")
 endif()
+
+# volshadow-host-orbit: the host API's CPU cost per frame (docs/results.md, "Host API").
+add_executable(volshadow-host-orbit host_orbit.cpp)
+target_compile_definitions(volshadow-host-orbit PRIVATE
+  VOLSHADOW_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(volshadow-host-orbit PRIVATE
+  volshadow_host_stand_in CLI11::CLI11 volshadow_warnings)

@@ -1,5 +1,6 @@
 #pragma once
-// A stand-in for a host engine's own raster passes, for tests of the host-facing library:
+// A stand-in for a host engine's own raster passes, for the host-API tests and the orbit
+// benchmark (tools/bench/host_orbit):
 // depth-only rendering of a scene's triangles through any view-projection, into any depth
 // format, in standard or reversed depth.
 
@@ -12,7 +13,7 @@
 #include "vk/context.hpp"
 #include "vk/image.hpp"
 
-namespace vs::test {
+namespace vs::host_stand_in {
 
 /// Rasterises `scene`'s triangles into a new depth image of `format`, one layer per matrix
 /// (world -> Vulkan clip), cleared to the far end (1, or 0 when `reversed`), and leaves it in
@@ -24,4 +25,4 @@ std::unique_ptr<vk::Image> rasterDepth(vk::Context& context, const passes::GpuSc
 /// The access the images above are left in.
 vk::Access hostDepthReadable();
 
-}  // namespace vs::test
+}  // namespace vs::host_stand_in

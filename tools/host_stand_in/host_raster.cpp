@@ -1,4 +1,4 @@
-#include "support/host_raster.hpp"
+#include "host_stand_in/host_raster.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "vk/pipeline.hpp"
 #include "vk/pipeline_library.hpp"
 
-namespace vs::test {
+namespace vs::host_stand_in {
 
 namespace {
 
@@ -76,4 +76,4 @@ std::unique_ptr<vk::Image> rasterDepth(vk::Context& context, const passes::GpuSc
     return image;
 }
 
-}  // namespace vs::test
+}  // namespace vs::host_stand_in
