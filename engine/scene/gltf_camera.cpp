@@ -1,6 +1,6 @@
 // The camera: the first node of the default scene (depth-first, document order) with a
-// perspective camera. Numbers are read from our own parse of the JSON, because tinygltf turns
-// a missing zfar into 0 ("infinite projection"), and we must refuse that rather than guess.
+// perspective camera, if any. Numbers are read from our own parse of the JSON, because tinygltf
+// turns a missing zfar into 0 ("infinite projection"), and we must refuse that rather than guess.
 
 #include "scene/gltf_context.hpp"
 
@@ -25,7 +25,8 @@ void check(const Context& ctx, const std::string& field, double value, const Pro
 
 }  // namespace
 
-Camera extractCamera(const Context& ctx, const std::vector<NodeInstance>& instances) {
+std::optional<Camera> extractCamera(const Context& ctx,
+                                    const std::vector<NodeInstance>& instances) {
     const auto& cameras = ctx.model.cameras;
     const NodeInstance* chosen = nullptr;
     int chosenCamera = -1;
@@ -56,8 +57,7 @@ Camera extractCamera(const Context& ctx, const std::vector<NodeInstance>& instan
         }
     }
     if (!chosen) {
-        ctx.fail("no camera: no node of scenes[{}] has a perspective camera",
-                 defaultSceneIndex(ctx));
+        return std::nullopt;
     }
 
     const std::string field = fmt::format("cameras[{}].perspective", chosenCamera);

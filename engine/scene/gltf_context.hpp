@@ -133,9 +133,11 @@ int defaultSceneIndex(const Context& ctx);
 /// Refuses cycles, nodes with two parents, out-of-range indices and non-finite transforms.
 std::vector<NodeInstance> traverseDefaultScene(const Context& ctx);
 
-Camera extractCamera(const Context& ctx, const std::vector<NodeInstance>& instances);
-/// The light, and its projector texture (loaded into scene.textures).
-void extractLight(Context& ctx, const std::vector<NodeInstance>& instances, Scene& scene);
+/// The first visited node's perspective camera, or nullopt when no node has one.
+std::optional<Camera> extractCamera(const Context& ctx, const std::vector<NodeInstance>& instances);
+/// Every light in traversal order, with their projector textures (loaded into scene.textures).
+std::vector<PlacedLight> extractLights(Context& ctx, const std::vector<NodeInstance>& instances,
+                                       Scene& scene);
 std::optional<Medium> extractMedium(const Context& ctx);
 /// Materials (and their base-colour textures) in glTF order.
 void extractMaterials(Context& ctx, Scene& scene);

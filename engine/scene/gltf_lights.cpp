@@ -1,4 +1,4 @@
-// The light: the first node of the default scene (depth-first, document order) that carries a
+// The lights: every node of the default scene (depth-first, document order) that carries a
 // KHR_lights_punctual light. Read from our own parse of the JSON (tinygltf 2.7 keeps no light
 // index on nodes, and silently defaults mistyped values). `range` is ignored: volshadow lights
 // follow the inverse-square law to infinity. No photometric conversion: intensity x color is
@@ -30,9 +30,14 @@ double optionalNumber(const Context& ctx, const Json& obj, std::string_view key,
     return value ? number(ctx, *value, fmt::format("{}.{}", field, key)) : fallback;
 }
 
-/// The light definition nodes[node] refers to, checked: its field name and JSON object.
-std::pair<std::string, const Json*> lightDefinition(const Context& ctx, int node,
-                                                    const Json& reference) {
+/// The light definition nodes[node] refers to, checked: its field name, JSON object and index.
+struct Definition {
+    std::string field;
+    const Json* json = nullptr;
+    uint32_t index = 0;
+};
+
+Definition lightDefinition(const Context& ctx, int node, const Json& reference) {
     const std::string refField = fmt::format("nodes[{}].extensions.{}", node, kLightsExtension);
     object(ctx, reference, refField);
     const Json* lightValue = member(reference, "light");
@@ -53,7 +58,7 @@ std::pair<std::string, const Json*> lightDefinition(const Context& ctx, int node
                  lights->size(), kLightsExtension);
     }
     const std::string field = fmt::format("extensions.{}.lights[{}]", kLightsExtension, light);
-    return {field, &object(ctx, (*lights)[light], field)};
+    return {field, &object(ctx, (*lights)[light], field), static_cast<uint32_t>(light)};
 }
 
 LightType lightType(const Context& ctx, const Json& definition, const std::string& field) {
@@ -62,15 +67,8 @@ LightType lightType(const Context& ctx, const Json& definition, const std::strin
         ctx.fail("{}.type: missing", field);
     }
     if (type->is_string()) {
-        const auto& name = type->get_ref<const std::string&>();
-        if (name == "point") {
-            return LightType::Point;
-        }
-        if (name == "spot") {
-            return LightType::Spot;
-        }
-        if (name == "directional") {
-            return LightType::Directional;
+        if (auto named = lightTypeNamed(type->get_ref<const std::string&>())) {
+            return *named;
         }
     }
     ctx.fail("{}.type = {}: must be \"point\", \"spot\" or \"directional\"", field,
@@ -114,15 +112,15 @@ Light readLight(const Context& ctx, const Json& definition, const std::string& f
     return light;
 }
 
-void attachProjector(Context& ctx, int node, Scene& scene) {
+void attachProjector(Context& ctx, int node, Light& light, Scene& scene) {
     const Json* reference = nodeExtension(ctx, node, kLightTextureExtension);
     if (!reference) {
         return;
     }
     const std::string field = fmt::format("nodes[{}].extensions.{}", node, kLightTextureExtension);
-    if (scene.light.type != LightType::Spot) {
+    if (light.type != LightType::Spot) {
         ctx.fail("{}: only spot lights take a projector texture (this light is {})", field,
-                 toString(scene.light.type));
+                 toString(light.type));
     }
     object(ctx, *reference, field);
     const Json* textureValue = member(*reference, "texture");
@@ -134,39 +132,42 @@ void attachProjector(Context& ctx, int node, Scene& scene) {
         ctx.fail("{}.texture = {}: out of range ({} textures)", field, texture,
                  ctx.model.textures.size());
     }
-    scene.light.texture = sceneTexture(ctx, scene, static_cast<int>(texture), field + ".texture");
+    light.texture = sceneTexture(ctx, scene, static_cast<int>(texture), field + ".texture");
 }
 
 }  // namespace
 
-void extractLight(Context& ctx, const std::vector<NodeInstance>& instances, Scene& scene) {
+std::vector<PlacedLight> extractLights(Context& ctx, const std::vector<NodeInstance>& instances,
+                                       Scene& scene) {
+    std::vector<PlacedLight> lights;
     for (const NodeInstance& instance : instances) {
         const Json* reference = nodeExtension(ctx, instance.node, kLightsExtension);
         if (!reference) {
             continue;
         }
-        const auto [field, definition] = lightDefinition(ctx, instance.node, *reference);
-        scene.light = readLight(ctx, *definition, field);
+        const Definition definition = lightDefinition(ctx, instance.node, *reference);
+        PlacedLight placed{readLight(ctx, *definition.json, definition.field), instance.node,
+                           definition.index};
+        Light& light = placed.light;
 
         const auto frame = nodeFrame(instance.world);
         if (frame) {
-            scene.light.position = frame->position;
-            scene.light.direction = frame->forward;
-            scene.light.up = frame->up;
-        } else if (scene.light.type == LightType::Point) {
+            light.position = frame->position;
+            light.direction = frame->forward;
+            light.up = frame->up;
+        } else if (light.type == LightType::Point) {
             // A point light has no direction to lose; keep the defaults.
-            scene.light.position = glm::dvec3(instance.world[3]);
+            light.position = glm::dvec3(instance.world[3]);
         } else {
             ctx.fail(
                 "nodes[{}]: its world transform has a zero scale, so the {} light's "
                 "direction is degenerate",
-                instance.node, toString(scene.light.type));
+                instance.node, toString(light.type));
         }
-        attachProjector(ctx, instance.node, scene);
-        return;
+        attachProjector(ctx, instance.node, light, scene);
+        lights.push_back(std::move(placed));
     }
-    ctx.fail("no light: no node of scenes[{}] has a {} light", defaultSceneIndex(ctx),
-             kLightsExtension);
+    return lights;
 }
 
 }  // namespace vs::scene::gltf

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "scene/gltf_context.hpp"
+#include "scene/scene_completion.hpp"
 #include "scene/scene_validation.hpp"
 
 namespace vs::scene {
@@ -100,8 +101,8 @@ void runTinyGltf(Context& ctx, std::span<const std::byte> bytes, bool glb) {
     }
 }
 
-Scene loadChecked(std::span<const std::byte> bytes, std::string_view name,
-                  const std::filesystem::path& baseDir, const LoadLimits& limits) {
+SceneFile loadChecked(std::span<const std::byte> bytes, std::string_view name,
+                      const std::filesystem::path& baseDir, const LoadLimits& limits) {
     Context ctx;
     ctx.name = std::string(name);
     ctx.limits = limits;
@@ -137,22 +138,33 @@ Scene loadChecked(std::span<const std::byte> bytes, std::string_view name,
     gltf::scanResources(ctx, glb, binBytes);
     runTinyGltf(ctx, bytes, glb);
 
-    Scene scene;
+    SceneFile file;
+    Scene& scene = file.scene;
     scene.source = ctx.name;
+    file.sceneIndex = gltf::defaultSceneIndex(ctx);
     const auto instances = gltf::traverseDefaultScene(ctx);
-    scene.camera = gltf::extractCamera(ctx, instances);
-    gltf::extractLight(ctx, instances, scene);
+    const std::optional<Camera> camera = gltf::extractCamera(ctx, instances);
+    file.hasCamera = camera.has_value();
+    scene.camera = camera.value_or(Camera{});
+    file.lights = gltf::extractLights(ctx, instances, scene);
+    if (!file.lights.empty()) {
+        scene.light = file.lights.front().light;
+    }
     scene.medium = gltf::extractMedium(ctx);
     gltf::extractMaterials(ctx, scene);
     gltf::extractGeometry(ctx, instances, scene);
     validateScene(scene);
-    return scene;
+    for (std::size_t i = 1; i < file.lights.size(); ++i) {
+        validateLight(file.lights[i].light, scene.textures.size(), scene.source);
+    }
+    return file;
 }
 
 }  // namespace
 
-Scene loadSceneFromMemory(std::span<const std::byte> bytes, std::string_view nameForMessages,
-                          const std::filesystem::path& baseDir, const LoadLimits& limits) {
+SceneFile loadSceneFileFromMemory(std::span<const std::byte> bytes,
+                                  std::string_view nameForMessages,
+                                  const std::filesystem::path& baseDir, const LoadLimits& limits) {
     try {
         return loadChecked(bytes, nameForMessages, baseDir, limits);
     } catch (const Error&) {
@@ -166,7 +178,7 @@ Scene loadSceneFromMemory(std::span<const std::byte> bytes, std::string_view nam
     }
 }
 
-Scene loadScene(const std::filesystem::path& file, const LoadLimits& limits) {
+SceneFile loadSceneFile(const std::filesystem::path& file, const LoadLimits& limits) {
     const std::string name = file.string();
     std::error_code ec;
     const auto status = std::filesystem::status(file, ec);
@@ -203,7 +215,17 @@ Scene loadScene(const std::filesystem::path& file, const LoadLimits& limits) {
     if (baseDir.empty()) {
         baseDir = ".";
     }
-    return loadSceneFromMemory(bytes, name, baseDir, limits);
+    return loadSceneFileFromMemory(bytes, name, baseDir, limits);
+}
+
+Scene loadScene(const std::filesystem::path& file, const LoadLimits& limits) {
+    return requireFileCameraAndLight(loadSceneFile(file, limits));
+}
+
+Scene loadSceneFromMemory(std::span<const std::byte> bytes, std::string_view nameForMessages,
+                          const std::filesystem::path& baseDir, const LoadLimits& limits) {
+    return requireFileCameraAndLight(
+        loadSceneFileFromMemory(bytes, nameForMessages, baseDir, limits));
 }
 
 }  // namespace vs::scene

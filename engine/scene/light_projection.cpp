@@ -62,9 +62,9 @@ LightProjection makeLightProjection(const Scene& scene) {
 
     const Bounds& bounds = scene.bounds;
     if (light.type == LightType::Directional) {
-        const glm::dvec3 centre = bounds.empty ? glm::dvec3(0.0) : 0.5 * (bounds.min + bounds.max);
-        const double radius =
-            bounds.empty ? 1.0 : std::max(1e-6, 0.5 * glm::length(bounds.max - bounds.min)) * 1.01;
+        const Sphere sphere = boundingSphere(bounds);
+        const glm::dvec3 centre = sphere.centre;
+        const double radius = sphere.radius * 1.01;
         p.radius = radius;
         p.origin = centre - radius * p.forward;
         p.depthRange = 2.0 * radius;

@@ -45,6 +45,9 @@ inline constexpr std::string_view kYfov = "--yfov";
 inline constexpr std::string_view kZnear = "--znear";
 inline constexpr std::string_view kZfar = "--zfar";
 inline constexpr std::string_view kNoMedium = "--no-medium";
+// Not overrides: they settle the light before the overrides apply (scene_completion.hpp).
+inline constexpr std::string_view kLight = "--light";
+inline constexpr std::string_view kLightIndex = "--light-index";
 }  // namespace flags
 
 /// Applies `overrides` to `scene`, or throws vs::Error naming the offending flag and leaves

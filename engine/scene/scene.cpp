@@ -14,4 +14,21 @@ const char* toString(LightType type) {
     return "unknown";
 }
 
+std::optional<LightType> lightTypeNamed(std::string_view name) {
+    for (LightType type : {LightType::Point, LightType::Spot, LightType::Directional}) {
+        if (name == toString(type)) {
+            return type;
+        }
+    }
+    return std::nullopt;
+}
+
+Sphere boundingSphere(const Bounds& bounds) {
+    if (bounds.empty) {
+        return {};
+    }
+    const double radius = 0.5 * glm::length(bounds.max - bounds.min);
+    return {0.5 * (bounds.min + bounds.max), radius > 0.0 ? radius : 1.0};
+}
+
 }  // namespace vs::scene

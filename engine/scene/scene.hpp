@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -25,6 +26,8 @@ struct Camera {
 enum class LightType { Point, Spot, Directional };
 
 const char* toString(LightType type);
+/// The type named "point", "spot" or "directional" (KHR_lights_punctual's names), or nullopt.
+std::optional<LightType> lightTypeNamed(std::string_view name);
 
 struct Light {
     LightType type = LightType::Point;
@@ -78,6 +81,17 @@ struct Bounds {
     glm::dvec3 max{0.0};
     bool empty = true;
 };
+
+struct Sphere {
+    glm::dvec3 centre{0.0};
+    double radius = 1.0;
+};
+
+/// The sphere round the box: its centre, and half its diagonal as the radius. Empty bounds, or
+/// bounds of a single point, give radius 1 (about the origin, or about that point), so that
+/// every rule built on the sphere (framing, default lights, the directional shadow map) has a
+/// size to work with.
+Sphere boundingSphere(const Bounds& bounds);
 
 struct Scene {
     std::string source;  ///< file it came from, for messages

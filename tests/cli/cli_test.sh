@@ -58,5 +58,26 @@ expect "graph prints passes" 0 "raymarch" -- "$bin" graph --size 16x16
 expect "graph --dot" 0 "digraph" -- "$bin" graph --dot --size 16x16
 expect "shaders pass the DX9 profile" 0 "raymarch/raymarch_2d.frag" -- "$bin" shaders
 
+# Files as most glTF assets are (issue 13 item 5): no camera and no light, or several lights.
+box="$src/tests/data/scenes/box_on_plane.gltf"
+lights3="$src/tests/data/scenes/three_lights.gltf"
+small=(--size 32x24 --steps 16 --shadow-size 64)
+expect "no light: the refusal names --light" 1 "box_on_plane\.gltf: no light: .*--light point\|spot\|directional" -- "$bin" render "$box" "${small[@]}" -o "$work/nolight.exr"
+no_file "no output without a light" "$work/nolight.exr"
+expect "--light spot frames and lights a bare model" 0 "no camera: framing the bounds" -- "$bin" render "$box" --light spot --sigma-s 0.2,0.2,0.2 --aov scatter --validate "${small[@]}" -o "$work/box_scatter.exr"
+expect "the same model without a medium" 0 "added a spot light" -- "$bin" render "$box" --light spot --aov scatter "${small[@]}" -o "$work/box_dark.exr"
+checks=$((checks + 1))
+if "$bin" compare "$work/box_scatter.exr" "$work/box_dark.exr" | awk '$1 == "max_abs" { found = 1; exit !($2 > 0) } END { if (!found) exit 1 }'; then
+    echo "ok   --sigma-s on a bare model scatters light (in-scattering above zero)"
+else
+    echo "FAIL --sigma-s on a bare model: no in-scattering"; failures=$((failures + 1))
+fi
+expect "--light point and directional render too" 0 "added a directional light" -- "$bin" render "$box" --light directional --validate "${small[@]}" -o "$work/box_sun.png"
+expect "--light-position places the added light" 0 "added a point light at 0,9,0" -- "$bin" graph "$box" --light point --light-position 0,9,0 --size 16x16
+expect "several lights: the note names the light and the flag" 0 "3 lights; using light 1 \(nodes\[1\], point.*--light-index" -- "$bin" render "$lights3" --light-index 1 "${small[@]}" -o "$work/lights3.exr"
+expect "--light-index out of range names the count" 1 "--light-index 3: out of range: .*three_lights\.gltf has 3 lights" -- "$bin" render "$lights3" --light-index 3 "${small[@]}" -o "$work/index.exr"
+no_file "no output for a light index out of range" "$work/index.exr"
+expect "--light takes only the three types" 2 "" -- "$bin" render "$box" --light area -o "$work/area.exr"
+
 echo "$(( checks - failures )) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -27,7 +27,7 @@ RunFn addGraphCommand(CLI::App& app) {
     command->add_flag("--dot", options->dot, "print Graphviz DOT instead of text");
     return [options] {
         const render::RenderSettings settings = resolveSettings(options->common);
-        const scene::Scene scene = loadSceneWithOverrides(options->common);
+        const scene::Scene scene = loadSceneWithOverrides(options->common, settings);
         vk::Context context(options->common.context);
         render::Renderer renderer(context, scene);
         fmt::print("{}", renderer.describeGraph(settings, options->dot));

@@ -2,9 +2,12 @@
 
 #include <charconv>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "default_scene.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/scene_completion.hpp"
 
 namespace vs::cli {
 
@@ -144,6 +147,20 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     grouped(command.add_option("--znear", o.znear, "camera near plane"));
     grouped(
         command.add_option("--zfar", o.zfar, "camera far plane (rays without a surface end here)"));
+    const std::string light = "Light (for files without one, or with several)";
+    command
+        .add_option("--light", o.light,
+                    "add a light of this type in place of the file's: point | spot | "
+                    "directional, placed from the bounds (above, to the right of and in front "
+                    "of them, 3 bounding radii from their centre, aimed at it; a spot cone "
+                    "covers the bounding sphere; intensity scaled with the distance squared); "
+                    "--light-position / --light-direction place it, --light-intensity sets it")
+        ->check(CLI::IsMember({"point", "spot", "directional"}))
+        ->group(light);
+    command
+        .add_option("--light-index", o.lightIndex,
+                    "which of the file's lights to use, in node traversal order (default 0)")
+        ->group(light);
     for (const char* name : {"--sigma-s", "--sigma-a", "--light-position", "--light-direction",
                              "--light-intensity", "--camera-position", "--camera-target"}) {
         command.get_option(name)->group(group);
@@ -170,11 +187,23 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
     return s;
 }
 
-scene::Scene loadSceneWithOverrides(const CommonOptions& o) {
-    scene::Scene scene = o.scenePath.empty()
-                             ? scene::loadSceneFromMemory(defaultSceneBytes(), kDefaultSceneName,
-                                                          std::filesystem::current_path())
-                             : scene::loadScene(o.scenePath);
+scene::Scene loadSceneWithOverrides(const CommonOptions& o, const render::RenderSettings& s) {
+    scene::SceneFile file =
+        o.scenePath.empty() ? scene::loadSceneFileFromMemory(defaultSceneBytes(), kDefaultSceneName,
+                                                             std::filesystem::current_path())
+                            : scene::loadSceneFile(o.scenePath);
+    scene::CompletionOptions completion;
+    completion.aspect = static_cast<double>(s.width) / static_cast<double>(s.height);
+    if (!o.light.empty()) {
+        completion.addLight = scene::lightTypeNamed(o.light);
+    }
+    completion.placement = {vec3(o.lightPosition), vec3(o.lightDirection)};
+    completion.lightIndex = o.lightIndex;
+    scene::CompletedScene completed = scene::completeScene(std::move(file), completion);
+    for (const std::string& note : completed.notes) {
+        fmt::print(stderr, "volshadow: {}\n", note);
+    }
+    scene::Scene& scene = completed.scene;
     scene::SceneOverrides overrides;
     overrides.sigmaS = vec3(o.sigmaS);
     overrides.sigmaA = vec3(o.sigmaA);

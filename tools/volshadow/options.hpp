@@ -29,6 +29,8 @@ struct CommonOptions {
         cameraPosition, cameraTarget;
     std::optional<double> g, spotInner, spotOuter, yfov, znear, zfar;
     bool noMedium = false;
+    std::string light;                   ///< --light point|spot|directional; empty: none
+    std::optional<uint32_t> lightIndex;  ///< --light-index
 };
 
 /// Adds the shared flags to `command`, documented for --help.
@@ -37,7 +39,10 @@ void addCommonOptions(CLI::App& command, CommonOptions& options);
 /// Turns the parsed strings into settings; throws vs::Error naming the flag.
 render::RenderSettings resolveSettings(CommonOptions& options);
 
-/// Loads the scene (or the built-in one) and applies the overrides.
-scene::Scene loadSceneWithOverrides(const CommonOptions& options);
+/// Loads the scene (or the built-in one), settles its camera (framed for the image `settings`
+/// gives) and light (scene/scene_completion.hpp), printing what was decided to stderr, and
+/// applies the overrides.
+scene::Scene loadSceneWithOverrides(const CommonOptions& options,
+                                    const render::RenderSettings& settings);
 
 }  // namespace vs::cli

@@ -64,7 +64,7 @@ int run(RenderOptions& o) {
     // A PNG of the final image is tone-mapped on the GPU, by the tonemap pass.
     settings.display = imageFormatFor(o.output) == ImageFormat::Png;
     settings.exposure = o.exposure;
-    const scene::Scene scene = loadSceneWithOverrides(o.common);
+    const scene::Scene scene = loadSceneWithOverrides(o.common, settings);
     vk::Context context(o.common.context);
     render::Renderer renderer(context, scene);
 

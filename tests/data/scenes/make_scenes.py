@@ -205,6 +205,80 @@ def directional():
     return doc, buf.data
 
 
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def box_primitive(buf, material, half=0.5):
+    """A closed cube of side 2 * half about the origin: 24 vertices (flat normals), faces
+    counter-clockwise seen from outside."""
+    positions, normals, indices = [], [], []
+    for n, u in [((1, 0, 0), (0, 1, 0)), ((-1, 0, 0), (0, 0, 1)), ((0, 1, 0), (0, 0, 1)),
+                 ((0, -1, 0), (1, 0, 0)), ((0, 0, 1), (1, 0, 0)), ((0, 0, -1), (0, 1, 0))]:
+        v = cross(n, u)  # u x v = n, so (-,-) (+,-) (+,+) (-,+) runs counter-clockwise
+        base = len(positions)
+        for su, sv in [(-1, -1), (1, -1), (1, 1), (-1, 1)]:
+            positions.append(tuple(float(half * (n[i] + su * u[i] + sv * v[i]))
+                                   for i in range(3)))
+            normals.append(tuple(float(c) for c in n))
+        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+    return {"attributes": {"POSITION": buf.add("fff", positions, FLOAT, "VEC3", minmax=True),
+                           "NORMAL": buf.add("fff", normals, FLOAT, "VEC3")},
+            "indices": buf.add("H", indices, U16, "SCALAR"), "material": material}
+
+
+def box_on_plane():
+    """A Khronos-sample-style model: a unit box standing on a 6 x 6 plane, two materials, and
+    neither a camera, a light nor a medium (what volshadow must frame and light itself).
+    Bounds x, z in [-3, 3], y in [0, 1]."""
+    buf = Buffer()
+    plane = floor_primitive(buf, material=0)
+    box = box_primitive(buf, material=1)
+    doc = document(
+        buf, None,
+        scenes=[{"nodes": [0, 1]}],
+        nodes=[{"name": "plane", "scale": [3.0, 1.0, 3.0], "mesh": 0},
+               {"name": "box", "translation": [0.0, 0.5, 0.0], "mesh": 1}],
+        meshes=[{"name": "plane", "primitives": [plane]}, {"name": "box", "primitives": [box]}],
+        materials=[{"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1.0],
+                                             "metallicFactor": 0.0}},
+                   {"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.3, 0.2, 1.0],
+                                             "metallicFactor": 0.0}}],
+    )
+    doc["buffers"][0]["uri"] = data_uri(buf.data)
+    return doc
+
+
+def three_lights():
+    """No camera; three lights whose traversal order differs from their definition order:
+    scenes[0].nodes = [2, 1, 0, 3] visits the spot (nodes[2], lights[0]), then the point light
+    (nodes[1], lights[1]), then the sun (nodes[0], lights[2]); a floor 4 x 4."""
+    buf = Buffer()
+    floor = floor_primitive(buf)
+    s = math.sqrt(0.5)
+    doc = document(
+        buf, None,
+        extensionsUsed=["KHR_lights_punctual"],
+        extensions={"KHR_lights_punctual": {"lights": [
+            {"type": "spot", "intensity": 30.0, "spot": {"outerConeAngle": 0.6}},
+            {"type": "point", "intensity": 12.0, "color": [1.0, 0.8, 0.6]},
+            {"type": "directional", "intensity": 2.0}]}},
+        scenes=[{"nodes": [2, 1, 0, 3]}],
+        nodes=[
+            {"name": "sun", "rotation": [-0.5, 0.0, 0.0, math.sqrt(0.75)],
+             "extensions": {"KHR_lights_punctual": {"light": 2}}},
+            {"name": "lamp", "translation": [1.0, 2.0, 0.0],
+             "extensions": {"KHR_lights_punctual": {"light": 1}}},
+            {"name": "spot", "translation": [0.0, 3.0, 0.0], "rotation": [-s, 0.0, 0.0, s],
+             "extensions": {"KHR_lights_punctual": {"light": 0}}},
+            {"name": "floor", "scale": [2.0, 1.0, 2.0], "mesh": 0},
+        ],
+        meshes=[{"primitives": [floor]}],
+    )
+    doc["buffers"][0]["uri"] = data_uri(buf.data)
+    return doc
+
+
 def glb(doc, bin_data):
     text = pad4(json.dumps(doc, separators=(",", ":")).encode(), b" ")
     body = struct.pack("<II", len(text), 0x4E4F534A) + text
@@ -234,6 +308,10 @@ def main():
 
     sun, _ = directional()
     write_json(HERE / "directional.gltf", sun)
+
+    # Files as most glTF assets are: without a camera, without a light, or with several.
+    write_json(HERE / "box_on_plane.gltf", box_on_plane())
+    write_json(HERE / "three_lights.gltf", three_lights())
 
     # Bad scenes that tests load from disk (most refusals are made in the tests themselves).
     cycle = json.loads(json.dumps(point))
