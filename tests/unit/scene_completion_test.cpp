@@ -133,12 +133,13 @@ TEST(SceneCompletion, SeveralLightsAreListedInTraversalOrder) {
     const SceneFile f = threeLights();
     ASSERT_EQ(f.lights.size(), 3u);
     EXPECT_EQ(f.lights[0].node, 2);
-    EXPECT_EQ(f.lights[0].definition, 0u);
+    EXPECT_EQ(f.lights[0].definition, 1u);
     EXPECT_EQ(f.lights[0].light.type, LightType::Spot);
     EXPECT_EQ(f.lights[1].node, 1);
+    EXPECT_EQ(f.lights[1].definition, 2u);
     EXPECT_EQ(f.lights[1].light.type, LightType::Point);
     EXPECT_EQ(f.lights[2].node, 0);
-    EXPECT_EQ(f.lights[2].definition, 2u);
+    EXPECT_EQ(f.lights[2].definition, 0u);
     EXPECT_EQ(f.lights[2].light.type, LightType::Directional);
 }
 
@@ -153,7 +154,7 @@ TEST(SceneCompletion, LightIndexZeroIsTheDefaultAndTheNoteNamesTheFlag) {
         ASSERT_EQ(c.notes.size(), 2u) << "the lights and the framing";
         EXPECT_THAT(c.notes[0],
                     AllOf(HasSubstr("three_lights.gltf: 3 lights; using light 0 (nodes[2], spot, "
-                                    "extensions.KHR_lights_punctual.lights[0])"),
+                                    "extensions.KHR_lights_punctual.lights[1])"),
                           HasSubstr("--light-index N picks another")));
     }
     // loadScene's rule is the first visited light too.
@@ -173,7 +174,7 @@ TEST(SceneCompletion, LightIndexOnePicksTheSecondVisited) {
     EXPECT_EQ(c.scene.light.position, glm::dvec3(1, 2, 0));
     EXPECT_NEAR(glm::length(c.scene.light.intensity - glm::dvec3(12.0, 9.6, 7.2)), 0.0, 1e-12);
     EXPECT_THAT(c.notes[0], HasSubstr("using light 1 (nodes[1], point, "
-                                      "extensions.KHR_lights_punctual.lights[1])"));
+                                      "extensions.KHR_lights_punctual.lights[2])"));
     EXPECT_EQ(completeScene(threeLights(), {.lightIndex = 2}).scene.light.type,
               LightType::Directional);
 }

@@ -150,16 +150,18 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     const std::string light = "Light (for files without one, or with several)";
     command
         .add_option("--light", o.light,
-                    "add a light of this type in place of the file's: point | spot | "
-                    "directional, placed from the bounds (above, to the right of and in front "
-                    "of them, 3 bounding radii from their centre, aimed at it; a spot cone "
-                    "covers the bounding sphere; intensity scaled with the distance squared); "
-                    "--light-position / --light-direction place it, --light-intensity sets it")
+                    "add a light in place of the file's (a file without one needs it), placed "
+                    "from the bounds: above, to the right of and in front of them, 3 bounding "
+                    "radii from their centre and aimed at it; a spot cone covers the bounding "
+                    "sphere; I0 grows with the distance squared, so the lit model looks the "
+                    "same at any scale. --light-position / --light-direction place it, "
+                    "--light-intensity sets it")
         ->check(CLI::IsMember({"point", "spot", "directional"}))
         ->group(light);
     command
         .add_option("--light-index", o.lightIndex,
-                    "which of the file's lights to use, in node traversal order (default 0)")
+                    "which of the file's lights to use, in node traversal order (default 0; "
+                    "a file with several says which was used)")
         ->group(light);
     for (const char* name : {"--sigma-s", "--sigma-a", "--light-position", "--light-direction",
                              "--light-intensity", "--camera-position", "--camera-target"}) {

@@ -250,9 +250,10 @@ def box_on_plane():
 
 
 def three_lights():
-    """No camera; three lights whose traversal order differs from their definition order:
-    scenes[0].nodes = [2, 1, 0, 3] visits the spot (nodes[2], lights[0]), then the point light
-    (nodes[1], lights[1]), then the sun (nodes[0], lights[2]); a floor 4 x 4."""
+    """No camera; three lights whose traversal order differs from both their node order and
+    their definition order: scenes[0].nodes = [2, 1, 0, 3] visits the spot (nodes[2],
+    lights[1]), then the point light (nodes[1], lights[2]), then the sun (nodes[0],
+    lights[0]); a floor 4 x 4."""
     buf = Buffer()
     floor = floor_primitive(buf)
     s = math.sqrt(0.5)
@@ -260,17 +261,17 @@ def three_lights():
         buf, None,
         extensionsUsed=["KHR_lights_punctual"],
         extensions={"KHR_lights_punctual": {"lights": [
+            {"type": "directional", "intensity": 2.0},
             {"type": "spot", "intensity": 30.0, "spot": {"outerConeAngle": 0.6}},
-            {"type": "point", "intensity": 12.0, "color": [1.0, 0.8, 0.6]},
-            {"type": "directional", "intensity": 2.0}]}},
+            {"type": "point", "intensity": 12.0, "color": [1.0, 0.8, 0.6]}]}},
         scenes=[{"nodes": [2, 1, 0, 3]}],
         nodes=[
             {"name": "sun", "rotation": [-0.5, 0.0, 0.0, math.sqrt(0.75)],
-             "extensions": {"KHR_lights_punctual": {"light": 2}}},
-            {"name": "lamp", "translation": [1.0, 2.0, 0.0],
-             "extensions": {"KHR_lights_punctual": {"light": 1}}},
-            {"name": "spot", "translation": [0.0, 3.0, 0.0], "rotation": [-s, 0.0, 0.0, s],
              "extensions": {"KHR_lights_punctual": {"light": 0}}},
+            {"name": "lamp", "translation": [1.0, 2.0, 0.0],
+             "extensions": {"KHR_lights_punctual": {"light": 2}}},
+            {"name": "spot", "translation": [0.0, 3.0, 0.0], "rotation": [-s, 0.0, 0.0, s],
+             "extensions": {"KHR_lights_punctual": {"light": 1}}},
             {"name": "floor", "scale": [2.0, 1.0, 2.0], "mesh": 0},
         ],
         meshes=[{"primitives": [floor]}],
