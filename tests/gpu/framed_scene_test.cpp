@@ -78,6 +78,8 @@ TEST_F(FramedScene, BoxOnPlaneWithAnAddedSpotShowsItsShadowInTheFrame) {
     // are left out, so only pixels whose state no texel or bias can change are counted.
     constexpr double kMargin = 0.1;
     const scene::Light& light = s.light;
+    const double toCentre = glm::length(light.position - scene::boundingSphere(s.bounds).centre);
+    const double intensity = scene::kLightIrradiance * toCentre * toCentre;
     int lit = 0;
     int shadowed = 0;
     double worstLitError = 0.0;
@@ -105,9 +107,10 @@ TEST_F(FramedScene, BoxOnPlaneWithAnAddedSpotShowsItsShadowInTheFrame) {
             } else if (!hitBox(p, w, distance, kMargin) &&
                        std::acos(-glm::dot(w, light.direction)) < light.innerConeAngle) {
                 ++lit;
-                // Inside the inner cone nothing falls off: albedo / pi * I0 / D^2 * cos.
-                const double expected = kPlaneAlbedo / std::numbers::pi * light.intensity.x /
-                                        (distance * distance) * w.y;
+                // Inside the inner cone nothing falls off: albedo / pi * I0 / D^2 * cos, with
+                // I0 as defaultLight's rule promises it (irradiance 2 pi at the centre).
+                const double expected =
+                    kPlaneAlbedo / std::numbers::pi * intensity / (distance * distance) * w.y;
                 worstLitError = std::max(worstLitError, std::abs(radiance / expected - 1.0));
             }
         }
