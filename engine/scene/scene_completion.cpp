@@ -91,6 +91,10 @@ CompletedScene completeScene(SceneFile file, const CompletionOptions& options) {
         if (const auto& d = options.placement.direction; d && directionProblem(*d)) {
             fail("{} {}: {}", flags::kLightDirection, formatVec3(*d), *directionProblem(*d));
         }
+        if (const auto& i = options.placement.intensity; i && nonNegativeProblem(*i, "intensity")) {
+            fail("{} {}: {}", flags::kLightIntensity, formatVec3(*i),
+                 *nonNegativeProblem(*i, "intensity"));
+        }
         scene.light = defaultLight(*options.addLight, scene.bounds, options.placement);
         out.notes.push_back(addedLightNote(scene, file.lights.size()));
     } else if (file.lights.empty()) {

@@ -24,9 +24,9 @@
 namespace vs::scene {
 
 struct CompletionOptions {
-    double aspect = 4.0 / 3.0;           ///< image width / height: what a framed camera must fit
-    std::optional<LightType> addLight;   ///< --light
-    LightPlacement placement;            ///< --light-position / --light-direction, for addLight
+    double aspect = 4.0 / 3.0;          ///< image width / height: what a framed camera must fit
+    std::optional<LightType> addLight;  ///< --light
+    LightPlacement placement;  ///< --light-position / -direction / -intensity, for addLight
     std::optional<uint32_t> lightIndex;  ///< --light-index
 };
 

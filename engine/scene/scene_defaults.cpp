@@ -56,6 +56,11 @@ Light defaultLight(LightType type, const Bounds& bounds, const LightPlacement& p
             fail("defaultLight: direction {}: {}", formatVec3(*placement.direction), *p);
         }
     }
+    if (placement.intensity) {
+        if (auto p = nonNegativeProblem(*placement.intensity, "intensity")) {
+            fail("defaultLight: intensity {}: {}", formatVec3(*placement.intensity), *p);
+        }
+    }
     const Sphere sphere = boundingSphere(bounds);
     const double reach = kLightDistanceRadii * sphere.radius;
     const glm::dvec3 towardsLight(std::sin(kLightAzimuth) * std::cos(kLightElevation),
@@ -81,8 +86,8 @@ Light defaultLight(LightType type, const Bounds& bounds, const LightPlacement& p
     light.up = uprightUp(light.direction);
 
     const double lit = std::max(distance, sphere.radius);
-    light.intensity = glm::dvec3(type == LightType::Directional ? kLightIrradiance
-                                                                : kLightIrradiance * lit * lit);
+    light.intensity = placement.intensity.value_or(glm::dvec3(
+        type == LightType::Directional ? kLightIrradiance : kLightIrradiance * lit * lit));
     if (type == LightType::Spot) {
         const double widestInner = kMaxSpotMapHalfAngle / kSpotOuterOverInner;
         light.innerConeAngle = std::min(std::asin(sphere.radius / lit), widestInner);

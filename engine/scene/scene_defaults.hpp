@@ -46,10 +46,12 @@ inline constexpr double kLightIrradiance = 6.283185307179586;  // 2 pi
 /// this much wider, so the smooth falloff happens outside the model.
 inline constexpr double kSpotOuterOverInner = 1.25;
 
-/// Where a light added by the command line is asked to be (--light-position, --light-direction).
+/// What the command line asks of an added light (--light-position, --light-direction,
+/// --light-intensity).
 struct LightPlacement {
     std::optional<glm::dvec3> position;   ///< point and spot
     std::optional<glm::dvec3> direction;  ///< the direction the light travels; need not be unit
+    std::optional<glm::dvec3> intensity;  ///< I0 (point, spot) or E (directional)
 };
 
 /// The light of a file without one, of `type`, white:
@@ -59,12 +61,13 @@ struct LightPlacement {
 ///   kLightDistanceRadii r.
 /// - direction: `placement.direction`; else from the position towards c (-u if they coincide).
 ///   +Y made orthogonal to it is the light's up (+Z for a light travelling along +-Y).
-/// - intensity: I0 = kLightIrradiance max(|position - c|, r)^2 (point, spot), E =
-///   kLightIrradiance (directional).
+/// - intensity: `placement.intensity`; else I0 = kLightIrradiance max(|position - c|, r)^2
+///   (point, spot), E = kLightIrradiance (directional).
 /// - spot cones: sin(inner) = r / |position - c|, outer = kSpotOuterOverInner inner, outer at
 ///   most kMaxSpotMapHalfAngle (a light inside the sphere gets that widest cone).
 /// A directional light keeps the position too (it has no use for it; the viewer shows it there).
-/// Throws vs::Error for a placement that is not finite or a zero direction.
+/// Throws vs::Error for a placement that is not finite, a zero direction or a negative
+/// intensity.
 Light defaultLight(LightType type, const Bounds& bounds, const LightPlacement& placement = {});
 
 /// defaultFog: optical depth sigma_t 2r across the bounding sphere, the single-scattering albedo

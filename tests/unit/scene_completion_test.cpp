@@ -102,6 +102,15 @@ TEST(SceneCompletion, AddedLightFollowsTheGivenPlacement) {
     EXPECT_THAT(refusal(boxOnPlane(),
                         {.addLight = LightType::Spot, .placement = {.direction = glm::dvec3(0.0)}}),
                 StartsWith("--light-direction 0,0,0: must be non-zero"));
+    // The note tells the intensity the light gets.
+    const CompletedScene dim = completeScene(
+        boxOnPlane(),
+        {.addLight = LightType::Point, .placement = {.intensity = glm::dvec3(5, 6, 7)}});
+    EXPECT_EQ(dim.scene.light.intensity, glm::dvec3(5, 6, 7));
+    EXPECT_THAT(dim.notes[0], HasSubstr("I0 5,6,7"));
+    EXPECT_THAT(refusal(boxOnPlane(), {.addLight = LightType::Spot,
+                                       .placement = {.intensity = glm::dvec3(-1, 0, 0)}}),
+                StartsWith("--light-intensity -1,0,0: intensity must be >= 0"));
 }
 
 TEST(SceneCompletion, AFileCameraIsKeptAndALightAdded) {

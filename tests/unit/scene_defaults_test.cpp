@@ -230,12 +230,20 @@ TEST(SceneDefaults, GivenDirectionShinesThroughTheCentre) {
     EXPECT_NEAR(sun.intensity.x, kLightIrradiance, 1e-12);
 }
 
+TEST(SceneDefaults, GivenIntensityIsKept) {
+    const Light l = defaultLight(LightType::Spot, box({0, 0, 0}, {1, 1, 1}),
+                                 {.intensity = glm::dvec3(1, 2, 3)});
+    EXPECT_EQ(l.intensity, glm::dvec3(1, 2, 3));
+}
+
 TEST(SceneDefaults, DefaultLightRefusesABadPlacement) {
     const Bounds bounds = box({0, 0, 0}, {1, 1, 1});
     EXPECT_THROW(
         (void)defaultLight(LightType::Spot, bounds, {.position = glm::dvec3(std::nan(""), 0, 0)}),
         Error);
     EXPECT_THROW((void)defaultLight(LightType::Spot, bounds, {.direction = glm::dvec3(0.0)}),
+                 Error);
+    EXPECT_THROW((void)defaultLight(LightType::Spot, bounds, {.intensity = glm::dvec3(1, -1, 1)}),
                  Error);
 }
 

@@ -199,7 +199,7 @@ scene::Scene loadSceneWithOverrides(const CommonOptions& o, const render::Render
     if (!o.light.empty()) {
         completion.addLight = scene::lightTypeNamed(o.light);
     }
-    completion.placement = {vec3(o.lightPosition), vec3(o.lightDirection)};
+    completion.placement = {vec3(o.lightPosition), vec3(o.lightDirection), vec3(o.lightIntensity)};
     completion.lightIndex = o.lightIndex;
     scene::CompletedScene completed = scene::completeScene(std::move(file), completion);
     for (const std::string& note : completed.notes) {
