@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/scene.hpp"
+
 namespace vs::minmax {
 
 /// expm1(x) in float: a 5-term Taylor series for |x| < 0.1 (relative error < 2e-9), else
@@ -19,5 +21,21 @@ float henyeyGreensteinFloat(float g, float cosTheta);
 
 /// The run integral per channel: `scale` = sigma_s rho(beta) E, s_a <= s_b distances.
 glm::vec3 directionalRun(const glm::vec3& scale, const glm::vec3& sigmaT, float sa, float sb);
+
+/// What every lit run of one camera ray shares: the scale sigma_s rho(beta) E (cos(theta) =
+/// v . l = cos(beta)), sigma_t, and the factor from a column coordinate to the distance s.
+struct DirectionalRay {
+    glm::vec3 scale{0.0f};
+    glm::vec3 sigmaT{0.0f};
+    float toDistance = 0.0f;  ///< columnWidth / sin(beta)
+
+    /// The run [a, b] in column coordinates.
+    glm::vec3 run(float a, float b) const {
+        return directionalRun(scale, sigmaT, a * toDistance, b * toDistance);
+    }
+};
+
+DirectionalRay directionalRay(const scene::Scene& scene, float columnWidth, float sinBeta,
+                              float cosBeta);
 
 }  // namespace vs::minmax

@@ -6,10 +6,9 @@
 
 #include "core/error.hpp"
 #include "minmax/directional.hpp"
+#include "minmax/fallback_march.hpp"
 #include "minmax/traversal_cpu.hpp"
 #include "reference/camera_rays.hpp"
-#include "reference/ray_integrator.hpp"
-#include "reference/visibility.hpp"
 
 namespace vs::minmax {
 
@@ -29,15 +28,20 @@ MinmaxFrame prepareMinmaxFrame(const scene::Scene& scene, uint32_t width, uint32
     return frame;
 }
 
+bool rayMarched(const EpipolarSetup& setup, const ScatteringTables* tables,
+                const MinmaxSettings& settings, const glm::vec3& v, float farDistance) {
+    const PixelCoordinates<float> p = pixelCoordinates(setup.frameFloat(), v, farDistance);
+    const float angle = float(settings.epipoleAngle);
+    const float span = float(settings.minRaySpan * setup.columnMax);
+    const bool tail = tables && tailMarched(*tables, settings, float(setup.lightDistance),
+                                            p.sinBeta, p.cosBeta, p.end, farDistance);
+    return p.beta < angle || float(kPiD) - p.beta < angle || p.end < span || tail;
+}
+
 bool rayMarched(const MinmaxFrame& frame, const MinmaxSettings& settings, const glm::vec3& v,
                 float farDistance) {
-    const PixelCoordinates<float> p = pixelCoordinates(frame.setup.frameFloat(), v, farDistance);
-    const float angle = float(settings.epipoleAngle);
-    const float span = float(settings.minRaySpan * frame.setup.columnMax);
-    const bool tail =
-        frame.tables && tailMarched(*frame.tables, settings, float(frame.setup.lightDistance),
-                                    p.sinBeta, p.cosBeta, p.end, farDistance);
-    return p.beta < angle || float(kPiD) - p.beta < angle || p.end < span || tail;
+    return rayMarched(frame.setup, frame.tables ? &*frame.tables : nullptr, settings, v,
+                      farDistance);
 }
 
 glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,
@@ -48,26 +52,16 @@ glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,
     const float row = nearestRow(f, p.row);
     const auto rowIndex = static_cast<uint32_t>(row);
     const float xEnd = p.end / f.columnWidth;
-    const scene::Medium medium = scene.medium.value_or(scene::Medium{});
     glm::vec3 sum(0.0f);
     TraversalResult walk;
     if (frame.setup.directional) {
-        // sigma_s rho(beta) E; cos(theta) = v . l = cos(beta).
-        const glm::vec3 scale = glm::vec3(medium.sigmaS * scene.light.intensity) *
-                                henyeyGreensteinFloat(float(medium.g), p.cosBeta);
-        const glm::vec3 sigmaT(medium.sigmaT());
-        const float toDistance = f.columnWidth / p.sinBeta;  // column coordinate -> s
-        walk = traverseRow(frame.tree, frame.rectified, rowIndex, p.beta, xEnd,
-                           settings.maxIterations, settings.fallbackSteps, [&](float a, float b) {
-                               sum += directionalRun(scale, sigmaT, a * toDistance, b * toDistance);
-                           });
+        const DirectionalRay ray = directionalRay(scene, f.columnWidth, p.sinBeta, p.cosBeta);
+        walk =
+            traverseRow(frame.tree, frame.rectified, rowIndex, p.beta, xEnd, settings.maxIterations,
+                        settings.fallbackSteps, [&](float a, float b) { sum += ray.run(a, b); });
     } else {
         const ScatteringTables& tables = *frame.tables;
-        const float bc = betaCoordinate(tables, p.beta);
-        std::array<glm::vec3, kMaxTerms> b{};
-        for (uint32_t i = 0; i < tables.terms; ++i) {
-            b[i] = lookupB(tables, i, bc);
-        }
+        const std::array<glm::vec3, kMaxTerms> b = lookupBTerms(tables, p.beta);
         const TexturedPrefix* textured = frame.textured ? &*frame.textured : nullptr;
         walk = traverseRow(frame.tree, frame.rectified, rowIndex, p.beta, xEnd,
                            settings.maxIterations, settings.fallbackSteps, [&](float a, float e) {
@@ -108,13 +102,7 @@ FloatImage renderMinmaxCpu(const scene::Scene& scene, uint32_t width, uint32_t h
         local.residual = frame.tables->maxResidual;
     }
 
-    // The near-epipole march: the reference integrator against the same map.
-    reference::IntegratorOptions options;
-    options.relativeTolerance = 1e-4;
-    const reference::ShadowMapVisibility visibility(
-        *shadowMap.projection, shadowMap.size,
-        std::vector<float>(shadowMap.texels.begin(), shadowMap.texels.end()));
-    const reference::RayIntegrator integrator(scene, options);
+    const FallbackMarch march(scene, shadowMap);
 
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
@@ -126,8 +114,7 @@ FloatImage renderMinmaxCpu(const scene::Scene& scene, uint32_t width, uint32_t h
             const auto farDistance = float(reference::farPlaneDistance(scene.camera, v));
             if (rayMarched(frame, settings, vf, farDistance)) {
                 ++local.epipolePixels;
-                value = glm::vec3(
-                    integrator.integrate(scene.camera.position, v, d, visibility).scatter);
+                value = march.scatter(scene.camera.position, v, d);
             } else {
                 TraversalResult walk;
                 value = minmaxPixel(scene, frame, settings, vf, float(d), &walk);

@@ -58,9 +58,12 @@ glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,
 /// than tailThreshold. `farDistance` = camera zfar / dot(v, forward).
 bool rayMarched(const MinmaxFrame& frame, const MinmaxSettings& settings, const glm::vec3& v,
                 float farDistance);
+/// The same from the setup and the tables alone (null for a directional light).
+bool rayMarched(const EpipolarSetup& setup, const ScatteringTables* tables,
+                const MinmaxSettings& settings, const glm::vec3& v, float farDistance);
 
 /// The scatter image (R, G, B) of the min-max method. Ray-marched pixels are integrated by
-/// the reference integrator against the same shadow map (relative tolerance 1e-4).
+/// the reference integrator against the same shadow map (fallback_march.hpp).
 FloatImage renderMinmaxCpu(const scene::Scene& scene, uint32_t width, uint32_t height,
                            const reference::SurfaceDistance& distances,
                            const ShadowMapView& shadowMap, const MinmaxSettings& settings,

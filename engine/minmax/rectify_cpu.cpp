@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "reference/light_model.hpp"
 
 namespace vs::minmax {
 
@@ -79,8 +78,7 @@ float rectifiedAngleDirectional(const ShadowMapView& map, const EpipolarFrame<fl
     return std::atan2(h, uOcc);
 }
 
-RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,
-                              const ShadowMapView& map, bool textured) {
+void checkShadowMap(const scene::Scene& scene, const ShadowMapView& map) {
     if (map.projection == nullptr ||
         map.texels.size() != size_t{map.projection->faces} * map.size * map.size || map.size == 0) {
         fail("rectifyShadowMap: the shadow map has {} texels, not faces x {} x {}",
@@ -90,37 +88,53 @@ RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& se
         fail("rectifyShadowMap: a {} shadow map for a {} light",
              scene::toString(map.projection->type), scene::toString(scene.light.type));
     }
-    const EpipolarFrame<float> frame = setup.frameFloat();
-    const glm::vec3 eye(setup.eye);
+}
+
+RectifiedMap emptyRectifiedMap(const EpipolarSetup& setup, bool textured) {
     RectifiedMap out;
     out.slices = setup.slices;
     out.columns = setup.columns;
     out.s.assign(size_t{out.slices} * out.columns, 0.0f);
-    const bool withT = textured && !setup.directional;
-    if (withT) {
+    if (textured && !setup.directional) {
         out.t.assign(size_t{4} * out.slices * out.columns, 0.0f);
     }
-    const reference::LightModel light(scene);
-    for (uint32_t r = 0; r < out.slices; ++r) {
-        // The shader's arithmetic: the row's alpha and w from float uniforms.
-        const float alpha = frame.alphaStart + (float(r) + 0.5f) / frame.slices * frame.alphaSpan;
-        const glm::vec3 w = std::cos(alpha) * frame.u1 + std::sin(alpha) * frame.u2;
-        for (uint32_t j = 0; j < out.columns; ++j) {
-            const float c = (float(j) + 0.5f) * frame.columnWidth;
-            const size_t index = size_t{r} * out.columns + j;
-            if (setup.directional) {
-                out.s[index] = rectifiedAngleDirectional(map, frame, eye, w, c);
-                continue;
-            }
-            const glm::vec3 dir = -frame.l * std::cos(c) + w * std::sin(c);
-            out.s[index] = rectifiedAngle(map, frame, dir, c);
-            if (withT) {
-                const glm::dvec3 factor = light.angularFactor(glm::normalize(glm::dvec3(dir)));
-                for (int k = 0; k < 3; ++k) {
-                    out.t[index * 4 + k] = static_cast<float>(factor[k]);
-                }
+    return out;
+}
+
+void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
+                const reference::LightModel& light, uint32_t r, uint32_t columnEnd,
+                RectifiedMap& out) {
+    const EpipolarFrame<float> frame = setup.frameFloat();
+    const glm::vec3 eye(setup.eye);
+    const bool withT = out.textured();
+    // The shader's arithmetic: the row's alpha and w from float uniforms.
+    const float alpha = frame.alphaStart + (float(r) + 0.5f) / frame.slices * frame.alphaSpan;
+    const glm::vec3 w = std::cos(alpha) * frame.u1 + std::sin(alpha) * frame.u2;
+    for (uint32_t j = 0; j < std::min(columnEnd, out.columns); ++j) {
+        const float c = (float(j) + 0.5f) * frame.columnWidth;
+        const size_t index = size_t{r} * out.columns + j;
+        if (setup.directional) {
+            out.s[index] = rectifiedAngleDirectional(map, frame, eye, w, c);
+            continue;
+        }
+        const glm::vec3 dir = -frame.l * std::cos(c) + w * std::sin(c);
+        out.s[index] = rectifiedAngle(map, frame, dir, c);
+        if (withT) {
+            const glm::dvec3 factor = light.angularFactor(glm::normalize(glm::dvec3(dir)));
+            for (int k = 0; k < 3; ++k) {
+                out.t[index * 4 + k] = static_cast<float>(factor[k]);
             }
         }
+    }
+}
+
+RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,
+                              const ShadowMapView& map, bool textured) {
+    checkShadowMap(scene, map);
+    RectifiedMap out = emptyRectifiedMap(setup, textured);
+    const reference::LightModel light(scene);
+    for (uint32_t r = 0; r < out.slices; ++r) {
+        rectifyRow(setup, map, light, r, out.columns, out);
     }
     return out;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "minmax/epipolar_setup.hpp"
+#include "reference/light_model.hpp"
 #include "scene/light_projection.hpp"
 #include "scene/scene.hpp"
 
@@ -43,6 +44,20 @@ float rectifiedAngle(const ShadowMapView& map, const EpipolarFrame<float>& frame
 /// coordinate along l from the eye; pi where nothing occludes (or off the map).
 float rectifiedAngleDirectional(const ShadowMapView& map, const EpipolarFrame<float>& frame,
                                 const glm::vec3& eye, const glm::vec3& w, float h);
+
+/// Throws vs::Error unless `map` is a whole shadow map of the scene's light type.
+void checkShadowMap(const scene::Scene& scene, const ShadowMapView& map);
+
+/// A map of the setup's rows and columns, all zero, with T when `textured` (never for a
+/// directional light): what rectifyRow fills.
+RectifiedMap emptyRectifiedMap(const EpipolarSetup& setup, bool textured);
+
+/// Rectifies row `row` of `out` over the columns [0, columnEnd) (S, and T when `out` has it);
+/// `light` is the scene's light model (spot falloff and projector). Rows are independent:
+/// threads may fill different rows of one map at once.
+void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
+                const reference::LightModel& light, uint32_t row, uint32_t columnEnd,
+                RectifiedMap& out);
 
 /// Rectifies S for every row and column; `textured` also fills T (spot lights: always).
 RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,

@@ -298,6 +298,15 @@ glm::vec3 lookupB(const ScatteringTables& tables, uint32_t term, float coordinat
     return blendRow(tables.b.data(), tables.betaTableSize, term, coordinate);
 }
 
+std::array<glm::vec3, kMaxTerms> lookupBTerms(const ScatteringTables& tables, float beta) {
+    const float coordinate = betaCoordinate(tables, beta);
+    std::array<glm::vec3, kMaxTerms> b{};
+    for (uint32_t i = 0; i < tables.terms; ++i) {
+        b[i] = lookupB(tables, i, coordinate);
+    }
+    return b;
+}
+
 glm::vec3 lookupP(const ScatteringTables& tables, uint32_t term, float x) {
     return blendRow(tables.p.data(), tables.columns + 1, term,
                     std::clamp(x, 0.0f, float(tables.columns)));

@@ -155,6 +155,8 @@ glm::dvec3 scatteringKernel(const scene::Scene& scene, double lightDistance, dou
 float betaCoordinate(const ScatteringTables& tables, float beta);
 /// B_i at a B-table coordinate.
 glm::vec3 lookupB(const ScatteringTables& tables, uint32_t term, float coordinate);
+/// B_i(beta) of every term (the rest zero): what a pixel at beta multiplies the sums by.
+std::array<glm::vec3, kMaxTerms> lookupBTerms(const ScatteringTables& tables, float beta);
 /// P_i at a continuous column coordinate x = gamma / columnWidth in [0, columns] (edges at
 /// integers; between edges linear).
 glm::vec3 lookupP(const ScatteringTables& tables, uint32_t term, float x);

@@ -1,14 +1,11 @@
 #include "reference/reference_renderer.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <mutex>
-#include <thread>
-#include <vector>
 
 #include "core/error.hpp"
+#include "core/parallel_for.hpp"
 #include "reference/camera_rays.hpp"
 
 namespace vs::reference {
@@ -29,73 +26,37 @@ ReferenceImages renderReference(const scene::Scene& scene, uint32_t width, uint3
                            FloatImage::make(width, height, {"R", "G", "B"}),
                            FloatImage::make(width, height, {"Z"})};
 
-    std::atomic<uint32_t> nextRow{0};
-    std::atomic<bool> stop{false};
-    std::mutex mutex;  // guards doneRows, firstError and the progress callback
+    std::mutex mutex;  // guards doneRows and the progress callback
     uint32_t doneRows = 0;
-    std::exception_ptr firstError;
 
     const auto store = [](FloatImage& image, uint32_t x, uint32_t y, const glm::dvec3& v) {
         for (uint32_t c = 0; c < 3; ++c) {
             image.at(x, y, c) = static_cast<float>(v[static_cast<int>(c)]);
         }
     };
-    const auto worker = [&] {
-        try {
-            for (uint32_t y = nextRow++; y < height && !stop; y = nextRow++) {
-                for (uint32_t x = 0; x < width; ++x) {
-                    const glm::dvec3 dir = cameraRayDirection(camera, width, height, x, y);
-                    const double far = farPlaneDistance(camera, dir);
-                    const std::optional<double> hit = distances(x, y, camera.position, dir);
-                    if (hit && std::isnan(*hit)) {
-                        fail("renderReference: surface distance of pixel ({}, {}) is NaN", x, y);
-                    }
-                    // A surface beyond the far plane would have been clipped on the GPU.
-                    const double d = hit ? std::clamp(*hit, 0.0, far) : far;
-                    const RayIntegral ray =
-                        integrator.integrate(camera.position, dir, d, visibility);
-                    store(images.scatter, x, y, ray.scatter);
-                    store(images.transmittance, x, y, ray.transmittance);
-                    store(images.errorEstimate, x, y, ray.errorEstimate);
-                    images.distance.at(x, y, 0) = static_cast<float>(d);
-                }
-                const std::lock_guard lock(mutex);
-                ++doneRows;
-                if (progress) {
-                    progress(doneRows, height);
-                }
+    parallelFor(height, options.threads, [&](size_t row) {
+        const auto y = static_cast<uint32_t>(row);
+        for (uint32_t x = 0; x < width; ++x) {
+            const glm::dvec3 dir = cameraRayDirection(camera, width, height, x, y);
+            const double far = farPlaneDistance(camera, dir);
+            const std::optional<double> hit = distances(x, y, camera.position, dir);
+            if (hit && std::isnan(*hit)) {
+                fail("renderReference: surface distance of pixel ({}, {}) is NaN", x, y);
             }
-        } catch (...) {
-            const std::lock_guard lock(mutex);
-            if (!firstError) {
-                firstError = std::current_exception();
-            }
-            stop = true;
+            // A surface beyond the far plane would have been clipped on the GPU.
+            const double d = hit ? std::clamp(*hit, 0.0, far) : far;
+            const RayIntegral ray = integrator.integrate(camera.position, dir, d, visibility);
+            store(images.scatter, x, y, ray.scatter);
+            store(images.transmittance, x, y, ray.transmittance);
+            store(images.errorEstimate, x, y, ray.errorEstimate);
+            images.distance.at(x, y, 0) = static_cast<float>(d);
         }
-    };
-
-    const uint32_t threadCount = std::clamp(options.threads, 1u, height);
-    std::vector<std::thread> threads;
-    threads.reserve(threadCount - 1);
-    const auto joinAll = [&threads] {
-        for (std::thread& t : threads) {
-            t.join();
+        const std::lock_guard lock(mutex);
+        ++doneRows;
+        if (progress) {
+            progress(doneRows, height);
         }
-    };
-    try {
-        for (uint32_t i = 1; i < threadCount; ++i) {
-            threads.emplace_back(worker);
-        }
-    } catch (...) {
-        stop = true;  // could not start a thread: let the started ones finish, then report
-        joinAll();
-        throw;
-    }
-    worker();  // the calling thread works too
-    joinAll();
-    if (firstError) {
-        std::rethrow_exception(firstError);
-    }
+    });
     return images;
 }
 

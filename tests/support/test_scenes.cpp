@@ -45,6 +45,51 @@ scene::Scene occluderScene(scene::LightType type, double side) {
     return s;
 }
 
+scene::Scene facingScene(scene::LightType type) {
+    scene::Scene s = occluderScene(type);
+    s.camera.position = {1.5, 0.3, -1.5};
+    aimCamera(s.camera, glm::dvec3(0.0, 0.0, 1.5) - s.camera.position);
+    return s;
+}
+
+scene::Scene grateScene(scene::LightType type, GrateView view) {
+    scene::Scene s = occluderScene(type);
+    s.source = "grateScene";
+    s.light.position = {0, 0, 2};
+    s.light.innerConeAngle = 0.4;
+    s.light.outerConeAngle = 0.7;
+    switch (view) {
+        case GrateView::Across:
+            s.camera.position = {3.2, 0.6, -0.8};
+            s.camera.forward = glm::normalize(glm::dvec3(0, 0, -1.2) - s.camera.position);
+            s.light.direction = glm::normalize(glm::dvec3(-0.2, 0.1, -1.0));
+            break;
+        case GrateView::Facing:
+            s.camera.position = {1.8, 0.4, -2.2};
+            s.camera.forward = glm::normalize(glm::dvec3(0, 0, 1) - s.camera.position);
+            s.light.direction = glm::normalize(glm::dvec3(0.35, 0.1, -1.0));
+            break;
+        case GrateView::Away:
+            s.camera.position = {0.6, 0.3, 1.2};
+            s.camera.forward =
+                glm::normalize(s.camera.position - s.light.position + glm::dvec3(0.1, 0.05, 0));
+            s.light.direction = glm::normalize(glm::dvec3(0.4, 0.2, -1.0));
+            break;
+    }
+    aimCamera(s.camera, s.camera.forward);
+    s.vertices.clear();
+    s.indices.clear();
+    for (int bar = 0; bar < 6; ++bar) {
+        const float x0 = -1.5f + 0.5f * float(bar);
+        addQuadFacingZ(s, {x0, -1.5f, 0}, {x0 + 0.25f, -1.5f, 0}, {x0 + 0.25f, 1.5f, 0},
+                       {x0, 1.5f, 0});
+    }
+    addQuadFacingZ(s, {-6, -6, -3}, {6, -6, -3}, {6, 6, -3}, {-6, 6, -3});
+    s.draws = {{0, static_cast<uint32_t>(s.indices.size()), 0}};
+    updateBounds(s);
+    return s;
+}
+
 scene::Scene emptyScene() {
     scene::Scene s;
     s.source = "emptyScene";

@@ -11,6 +11,22 @@ namespace vs::test {
 /// 0.05, g 0.3.
 scene::Scene occluderScene(scene::LightType type, double side = 1.0);
 
+/// occluderScene seen from below the occluder, looking up past it at the light: epipole on
+/// screen, light shafts around the occluder's shadow.
+scene::Scene facingScene(scene::LightType type);
+
+/// Where grateScene's camera looks from.
+enum class GrateView {
+    Across,  ///< across the shafts: epipole off screen
+    Facing,  ///< below the grate, up at the light: epipole on screen
+    Away,    ///< above the grate, the light behind: anti-epipole on screen
+};
+
+/// A grate of six bars in the plane z = 0 over a floor at z = -3, lit from above by occluderScene's
+/// light moved to (0, 0, 2) (spot cone 0.4 / 0.7): light shafts with many lit/shadow changes
+/// along each ray.
+scene::Scene grateScene(scene::LightType type, GrateView view);
+
 /// No geometry; a point light at (0, 0, -4) in front of a camera at the origin looking down
 /// -z; isotropic thin medium.
 scene::Scene emptyScene();

@@ -9,165 +9,24 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
-#include <map>
-#include <memory>
 #include <string>
-#include <utility>
 
 #include "image/float_image.hpp"
 #include "minmax/minmax_emulator.hpp"
 #include "reference/camera_rays.hpp"
-#include "reference/cpu_shadow_map.hpp"
 #include "reference/reference_renderer.hpp"
-#include "reference/triangle_bvh.hpp"
 #include "reference/visibility.hpp"
-#include "scene/light_projection.hpp"
-#include "support/test_scenes.hpp"
+#include "support/cpu_fixture.hpp"
 
 namespace {
 
 using vs::minmax::MinmaxSettings;
-using vs::scene::LightType;
 
-constexpr uint32_t kWidth = 96;
-constexpr uint32_t kHeight = 72;
-constexpr uint32_t kShadowSize = 256;
-
-// A scene with its shadow map, surfaces and reference image, built once per name.
-struct Fixture {
-    vs::scene::Scene scene;
-    vs::scene::LightProjection projection;
-    std::vector<float> texels;
-    vs::reference::SurfaceDistance surfaces;
-    vs::FloatImage reference;
-
-    vs::minmax::ShadowMapView map() const { return {&projection, kShadowSize, texels}; }
-};
-
-// The camera below the occluder looking up past it at the light: epipole on screen, light
-// shafts around the occluder's shadow.
-vs::scene::Scene facingScene(LightType type) {
-    vs::scene::Scene s = vs::test::occluderScene(type);
-    s.camera.position = {1.5, 0.3, -1.5};
-    vs::test::aimCamera(s.camera, glm::dvec3(0.0, 0.0, 1.5) - s.camera.position);
-    return s;
-}
-
-// A grate of six bars in the plane z = 0 over a floor at z = -3, lit from above: light shafts
-// with many lit/shadow changes along each ray. `facing`: the camera below the grate looks up
-// at the light (epipole on screen); else it looks across the shafts (epipole off screen).
-enum class View { Across, Facing, Away };
-
-vs::scene::Scene grateScene(LightType type, View view) {
-    vs::scene::Scene s = vs::test::occluderScene(type);
-    s.source = "grateScene";
-    s.light.position = {0, 0, 2};
-    s.light.innerConeAngle = 0.4;
-    s.light.outerConeAngle = 0.7;
-    switch (view) {
-        case View::Across:  // epipole off screen
-            s.camera.position = {3.2, 0.6, -0.8};
-            s.camera.forward = glm::normalize(glm::dvec3(0, 0, -1.2) - s.camera.position);
-            s.light.direction = glm::normalize(glm::dvec3(-0.2, 0.1, -1.0));
-            break;
-        case View::Facing:  // below the grate, looking up at the light: epipole on screen
-            s.camera.position = {1.8, 0.4, -2.2};
-            s.camera.forward = glm::normalize(glm::dvec3(0, 0, 1) - s.camera.position);
-            s.light.direction = glm::normalize(glm::dvec3(0.35, 0.1, -1.0));
-            break;
-        case View::Away:  // above the grate, the light behind: anti-epipole on screen
-            s.camera.position = {0.6, 0.3, 1.2};
-            s.camera.forward =
-                glm::normalize(s.camera.position - s.light.position + glm::dvec3(0.1, 0.05, 0));
-            s.light.direction = glm::normalize(glm::dvec3(0.4, 0.2, -1.0));
-            break;
-    }
-    vs::test::aimCamera(s.camera, s.camera.forward);
-    s.vertices.clear();
-    s.indices.clear();
-    const auto quad = [&s](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-        vs::test::addQuadFacingZ(s, a, b, c, d);
-    };
-    for (int bar = 0; bar < 6; ++bar) {
-        const float x0 = -1.5f + 0.5f * float(bar);
-        quad({x0, -1.5f, 0}, {x0 + 0.25f, -1.5f, 0}, {x0 + 0.25f, 1.5f, 0}, {x0, 1.5f, 0});
-    }
-    quad({-6, -6, -3}, {6, -6, -3}, {6, 6, -3}, {-6, 6, -3});
-    s.draws = {{0, static_cast<uint32_t>(s.indices.size()), 0}};
-    vs::test::updateBounds(s);
-    return s;
-}
-
-vs::scene::Scene sceneNamed(const std::string& name) {
-    const std::pair<const char*, LightType> types[] = {{"point", LightType::Point},
-                                                       {"spot", LightType::Spot},
-                                                       {"directional", LightType::Directional}};
-    for (const auto& [typeName, type] : types) {
-        const std::string prefix = std::string("grate ") + typeName;
-        if (name == prefix)
-            return grateScene(type, View::Across);
-        if (name == prefix + " facing")
-            return grateScene(type, View::Facing);
-        if (name == prefix + " away")
-            return grateScene(type, View::Away);
-    }
-    if (name == "point")
-        return vs::test::occluderScene(LightType::Point);
-    if (name == "spot")
-        return vs::test::occluderScene(LightType::Spot);
-    if (name == "directional")
-        return vs::test::occluderScene(LightType::Directional);
-    if (name == "empty")
-        return vs::test::emptyScene();
-    if (name == "point facing")
-        return facingScene(LightType::Point);
-    if (name == "spot facing")
-        return facingScene(LightType::Spot);
-    if (name == "directional facing") {
-        vs::scene::Scene s = facingScene(LightType::Directional);
-        s.light.direction = glm::normalize(glm::dvec3(-0.3, 0.1, -1.0));
-        return s;
-    }
-    ADD_FAILURE() << name;
-    return {};
-}
-
-const Fixture& fixture(const std::string& name) {
-    static std::map<std::string, std::unique_ptr<Fixture>> cache;
-    auto& slot = cache[name];
-    if (slot) {
-        return *slot;
-    }
-    slot = std::make_unique<Fixture>();
-    Fixture& f = *slot;
-    f.scene = sceneNamed(name);
-    f.projection = vs::scene::makeLightProjection(f.scene);
-    const auto bvh = std::make_shared<const vs::reference::TriangleBvh>(
-        vs::reference::TriangleBvh::fromScene(f.scene));
-    f.texels = vs::reference::traceShadowMap(f.projection, kShadowSize, *bvh);
-    f.surfaces = f.scene.hasGeometry() ? vs::reference::surfacesFromGeometry(bvh, f.scene.camera)
-                                       : vs::reference::noSurfaces();
-    const vs::reference::ShadowMapVisibility visibility(f.projection, kShadowSize, f.texels);
-    vs::reference::IntegratorOptions options;
-    options.relativeTolerance = 1e-5;
-    options.minVisibilitySamples = 2048;
-    const auto t0 = std::chrono::steady_clock::now();
-    f.reference =
-        vs::reference::renderReference(f.scene, kWidth, kHeight, f.surfaces, visibility, options)
-            .scatter;
-    std::printf("[%s] reference %.2f s\n", name.c_str(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    return f;
-}
-
-double relativeL1(const vs::FloatImage& a, const vs::FloatImage& r) {
-    double err = 0.0, total = 0.0;
-    for (size_t i = 0; i < r.data.size(); ++i) {
-        err += std::abs(double(a.data[i]) - double(r.data[i]));
-        total += std::abs(double(r.data[i]));
-    }
-    return err / total;
-}
+constexpr uint32_t kWidth = vs::test::kCpuFixtureWidth;
+constexpr uint32_t kHeight = vs::test::kCpuFixtureHeight;
+using vs::test::cpuFixture;
+using vs::test::relativeL1;
+using Fixture = vs::test::CpuFixture;
 
 MinmaxSettings smallSettings(uint32_t slices = 256, uint32_t columns = 256, uint32_t terms = 4) {
     MinmaxSettings s;
@@ -179,7 +38,7 @@ MinmaxSettings smallSettings(uint32_t slices = 256, uint32_t columns = 256, uint
 
 double emulatorError(const std::string& name, const MinmaxSettings& s,
                      vs::minmax::MinmaxStats* stats = nullptr, vs::FloatImage* out = nullptr) {
-    const Fixture& f = fixture(name);
+    const Fixture& f = cpuFixture(name);
     vs::minmax::MinmaxStats local;
     const auto t0 = std::chrono::steady_clock::now();
     const vs::FloatImage image =
@@ -206,7 +65,7 @@ double emulatorError(const std::string& name, const MinmaxSettings& s,
 // The scenes' shadows matter: without them the image changes by this much, so the 2% bound
 // below is a statement about the shadows, not only about the unshadowed integral.
 double shadowWeight(const std::string& name) {
-    const Fixture& f = fixture(name);
+    const Fixture& f = cpuFixture(name);
     const vs::reference::AlwaysLit lit;
     vs::reference::IntegratorOptions options;
     options.relativeTolerance = 1e-5;
@@ -218,7 +77,7 @@ double shadowWeight(const std::string& name) {
 void expectMatches(std::initializer_list<const char*> names, double bound = 0.02) {
     for (const char* name : names) {
         const vs::minmax::EpipolarSetup setup =
-            vs::minmax::makeEpipolarSetup(fixture(name).scene, kWidth, kHeight, smallSettings());
+            vs::minmax::makeEpipolarSetup(cpuFixture(name).scene, kWidth, kHeight, smallSettings());
         std::printf("[%s] epipole on screen %d, anti-epipole on screen %d\n", name,
                     setup.epipoleOnScreen, setup.antiEpipoleOnScreen);
         EXPECT_LT(emulatorError(name, smallSettings()), bound) << name;
@@ -239,10 +98,10 @@ TEST(MinmaxEmulator, PointLightMatchesTheReference) {
 
 TEST(MinmaxEmulator, PointLightEpipoleOnScreenAndBehind) {
     expectMatches({"point facing", "grate point facing", "grate point away"});
-    const auto onScreen = vs::minmax::makeEpipolarSetup(fixture("grate point facing").scene, kWidth,
-                                                        kHeight, smallSettings());
+    const auto onScreen = vs::minmax::makeEpipolarSetup(cpuFixture("grate point facing").scene,
+                                                        kWidth, kHeight, smallSettings());
     EXPECT_TRUE(onScreen.epipoleOnScreen);
-    const auto behind = vs::minmax::makeEpipolarSetup(fixture("grate point away").scene, kWidth,
+    const auto behind = vs::minmax::makeEpipolarSetup(cpuFixture("grate point away").scene, kWidth,
                                                       kHeight, smallSettings());
     EXPECT_TRUE(behind.antiEpipoleOnScreen);
 }
@@ -283,7 +142,7 @@ struct SwitchMasks {
 };
 
 SwitchMasks switchMasks(const std::string& name, const MinmaxSettings& s, int ring) {
-    const Fixture& f = fixture(name);
+    const Fixture& f = cpuFixture(name);
     const vs::minmax::MinmaxFrame frame =
         vs::minmax::prepareMinmaxFrame(f.scene, kWidth, kHeight, f.map(), s);
     SwitchMasks m;
@@ -321,7 +180,7 @@ SwitchMasks switchMasks(const std::string& name, const MinmaxSettings& s, int ri
 // Relative L1 over the pixels where mask[i] == want.
 double maskedError(const std::string& name, const vs::FloatImage& image,
                    const std::vector<uint8_t>& mask, uint8_t want = 1) {
-    const vs::FloatImage& r = fixture(name).reference;
+    const vs::FloatImage& r = cpuFixture(name).reference;
     double err = 0.0, total = 0.0;
     for (size_t p = 0; p < mask.size(); ++p) {
         if (mask[p] != want) {
@@ -410,7 +269,7 @@ TEST(MinmaxEmulator, IterationBoundFallsBackToTheMarch) {
 }
 
 TEST(MinmaxEmulator, ExtremesStayFinite) {
-    const Fixture& f = fixture("grate point facing");
+    const Fixture& f = cpuFixture("grate point facing");
     const auto render = [&](const vs::scene::Scene& scene, uint32_t w, uint32_t h,
                             const MinmaxSettings& s) {
         const vs::FloatImage image = vs::minmax::renderMinmaxCpu(

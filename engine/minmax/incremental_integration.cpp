@@ -1,0 +1,201 @@
+#include "minmax/incremental_integration.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel_for.hpp"
+#include "minmax/epipolar_setup.hpp"
+#include "minmax/fallback_march.hpp"
+#include "minmax/incremental_slice.hpp"
+#include "minmax/minmax_emulator.hpp"
+#include "minmax/scattering_tables.hpp"
+#include "reference/camera_rays.hpp"
+#include "reference/light_model.hpp"
+
+namespace vs::minmax {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Fallback pixels per task: a few hundred microseconds of work each, so that the tasks
+/// spread evenly over the threads.
+constexpr size_t kMarchedPerTask = 16;
+
+constexpr int32_t kMarched = -1;
+
+/// Where each pixel goes: a slice (its row of S) or the fallback march.
+struct PixelPlan {
+    std::vector<int32_t> row;      ///< per pixel: the row of S, or kMarched
+    std::vector<SliceRay> ray;     ///< per pixel (traversed pixels only)
+    std::vector<double> distance;  ///< per pixel: where the ray ends
+    std::vector<glm::dvec3> dir;   ///< per pixel: the unit camera ray
+};
+
+PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
+                     const reference::SurfaceDistance& distances, const EpipolarSetup& setup,
+                     const ScatteringTables* tables, const MinmaxSettings& settings,
+                     uint32_t threads) {
+    const size_t pixels = size_t{width} * height;
+    PixelPlan plan;
+    plan.row.assign(pixels, kMarched);
+    plan.ray.resize(pixels);
+    plan.distance.resize(pixels);
+    plan.dir.resize(pixels);
+    const EpipolarFrame<float> f = setup.frameFloat();
+    const scene::Camera& camera = scene.camera;
+    parallelFor(height, threads, [&](size_t rowIndex) {
+        const auto y = static_cast<uint32_t>(rowIndex);
+        for (uint32_t x = 0; x < width; ++x) {
+            const size_t pixel = size_t{y} * width + x;
+            const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
+            const std::optional<double> hit = distances(x, y, camera.position, v);
+            const double far = reference::farPlaneDistance(camera, v);
+            const double d = hit ? *hit : far;  // as renderMinmaxCpu
+            plan.dir[pixel] = v;
+            plan.distance[pixel] = d;
+            const glm::vec3 vf(v);
+            if (rayMarched(setup, tables, settings, vf, float(far))) {
+                continue;
+            }
+            const PixelCoordinates<float> p = pixelCoordinates(f, vf, float(d));
+            plan.row[pixel] = static_cast<int32_t>(nearestRow(f, p.row));
+            plan.ray[pixel] = SliceRay{static_cast<uint32_t>(pixel), p.beta, p.sinBeta, p.cosBeta,
+                                       p.end / f.columnWidth};
+        }
+    });
+    return plan;
+}
+
+}  // namespace
+
+IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width, uint32_t height,
+                                       const reference::SurfaceDistance& distances,
+                                       const ShadowMapView& shadowMap,
+                                       const MinmaxSettings& settings, uint32_t threads,
+                                       IncrementalStats* stats) {
+    const Clock::time_point start = Clock::now();
+    validateMinmaxSettings(settings);
+    if (threads == 0 || threads > kMaxCpuThreads) {
+        fail("--threads {}: must be between 1 and {}", threads, kMaxCpuThreads);
+    }
+    if (width == 0 || height == 0) {
+        fail("renderIncrementalCpu: empty image {}x{}", width, height);
+    }
+    if (!distances) {
+        fail("renderIncrementalCpu: no surface distance callback (use noSurfaces())");
+    }
+    checkShadowMap(scene, shadowMap);
+    IncrementalStats local;
+    local.pixels = size_t{width} * height;
+    local.threads = threads;
+    IncrementalImages out{FloatImage::make(width, height, {"R", "G", "B"}),
+                          FloatImage::make(width, height, {"R", "G", "B"}, 1.0f)};
+    const scene::Medium medium = scene.medium.value_or(scene::Medium{});
+    const bool dark = !scene.medium || medium.sigmaS == glm::dvec3(0.0) ||
+                      scene.light.intensity == glm::dvec3(0.0);
+
+    const EpipolarSetup setup = makeEpipolarSetup(scene, width, height, settings);
+    std::optional<ScatteringTables> tables;
+    if (!setup.directional && !dark) {
+        tables = makeScatteringTables(scene, setup, settings);
+        local.terms = tables->terms;
+        local.residual = tables->maxResidual;
+    }
+    local.setupMs = msSince(start);
+    const ScatteringTables* tablesOrNull = tables ? &*tables : nullptr;
+    const PixelPlan plan =
+        planPixels(scene, width, height, distances, setup, tablesOrNull, settings, threads);
+    for (size_t p = 0; p < local.pixels; ++p) {
+        const glm::dvec3 t = glm::exp(-medium.sigmaT() * plan.distance[p]);
+        for (int c = 0; c < 3; ++c) {
+            out.transmittance.data[p * 3 + size_t(c)] = static_cast<float>(t[c]);
+        }
+    }
+    if (dark) {
+        local.totalMs = msSince(start);
+        if (stats) {
+            *stats = local;
+        }
+        return out;
+    }
+
+    // Rays by slice (counting sort, pixel order kept), and the fallback pixels.
+    std::vector<size_t> sliceBegin(size_t{setup.slices} + 1, 0);
+    std::vector<uint32_t> marched;
+    for (size_t p = 0; p < local.pixels; ++p) {
+        if (plan.row[p] == kMarched) {
+            marched.push_back(static_cast<uint32_t>(p));
+        } else {
+            ++sliceBegin[size_t(plan.row[p]) + 1];
+        }
+    }
+    for (uint32_t r = 0; r < setup.slices; ++r) {
+        sliceBegin[r + 1] += sliceBegin[r];
+    }
+    std::vector<SliceRay> rays(sliceBegin.back());
+    {
+        std::vector<size_t> cursor(sliceBegin.begin(), sliceBegin.end() - 1);
+        for (size_t p = 0; p < local.pixels; ++p) {
+            if (plan.row[p] != kMarched) {
+                rays[cursor[size_t(plan.row[p])]++] = plan.ray[p];
+            }
+        }
+    }
+    local.marchedPixels = marched.size();
+
+    RectifiedMap map = emptyRectifiedMap(setup, scene.light.type == scene::LightType::Spot);
+    const reference::LightModel light(scene);
+    std::optional<FallbackMarch> march;  // copies the shadow map: only when a pixel needs it
+    if (!marched.empty()) {
+        march.emplace(scene, shadowMap);
+    }
+    const SliceFrame frame{scene, setup, tablesOrNull, shadowMap, light};
+    std::vector<glm::vec3> scatter(local.pixels, glm::vec3(0.0f));
+    std::atomic<size_t> slicesUsed{0}, columnsUsed{0}, removals{0};
+    // The fallback pixels first: they cost the most per task.
+    const size_t marchTasks = (marched.size() + kMarchedPerTask - 1) / kMarchedPerTask;
+    parallelFor(marchTasks + setup.slices, threads, [&](size_t task) {
+        if (task < marchTasks) {
+            const size_t end = std::min(marched.size(), (task + 1) * kMarchedPerTask);
+            for (size_t i = task * kMarchedPerTask; i < end; ++i) {
+                const uint32_t p = marched[i];
+                scatter[p] = march->scatter(scene.camera.position, plan.dir[p], plan.distance[p]);
+            }
+            return;
+        }
+        const auto row = static_cast<uint32_t>(task - marchTasks);
+        const std::span<SliceRay> sliceRays(rays.data() + sliceBegin[row],
+                                            sliceBegin[row + 1] - sliceBegin[row]);
+        if (sliceRays.empty()) {
+            return;
+        }
+        const SliceCounts counts = integrateSlice(frame, row, sliceRays, map, scatter);
+        ++slicesUsed;
+        columnsUsed += counts.columns;
+        removals += counts.removals;
+    });
+    for (size_t p = 0; p < local.pixels; ++p) {
+        for (int c = 0; c < 3; ++c) {
+            out.scatter.data[p * 3 + size_t(c)] = scatter[p][c];
+        }
+    }
+    local.slices = slicesUsed;
+    local.columns = columnsUsed;
+    local.removals = removals;
+    local.totalMs = msSince(start);
+    if (stats) {
+        *stats = local;
+    }
+    return out;
+}
+
+}  // namespace vs::minmax
