@@ -37,7 +37,6 @@ struct PixelPlan {
     std::vector<int32_t> row;      ///< per pixel: the row of S, or kMarched
     std::vector<SliceRay> ray;     ///< per pixel (traversed pixels only)
     std::vector<double> distance;  ///< per pixel: where the ray ends
-    std::vector<glm::dvec3> dir;   ///< per pixel: the unit camera ray
 };
 
 PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
@@ -49,7 +48,6 @@ PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
     plan.row.assign(pixels, kMarched);
     plan.ray.resize(pixels);
     plan.distance.resize(pixels);
-    plan.dir.resize(pixels);
     const EpipolarFrame<float> f = setup.frameFloat();
     const scene::Camera& camera = scene.camera;
     parallelFor(height, threads, [&](size_t rowIndex) {
@@ -60,7 +58,6 @@ PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
             const std::optional<double> hit = distances(x, y, camera.position, v);
             const double far = reference::farPlaneDistance(camera, v);
             const double d = hit ? *hit : far;  // as renderMinmaxCpu
-            plan.dir[pixel] = v;
             plan.distance[pixel] = d;
             const glm::vec3 vf(v);
             if (rayMarched(setup, tables, settings, vf, float(far))) {
@@ -152,14 +149,12 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
     }
     local.marchedPixels = marched.size();
 
-    RectifiedMap map = emptyRectifiedMap(setup, scene.light.type == scene::LightType::Spot);
     const reference::LightModel light(scene);
     std::optional<FallbackMarch> march;  // copies the shadow map: only when a pixel needs it
     if (!marched.empty()) {
         march.emplace(scene, shadowMap);
     }
     const SliceFrame frame{scene, setup, tablesOrNull, shadowMap, light};
-    std::vector<glm::vec3> scatter(local.pixels, glm::vec3(0.0f));
     std::atomic<size_t> slicesUsed{0}, columnsUsed{0}, removals{0};
     // The fallback pixels first: they cost the most per task.
     const size_t marchTasks = (marched.size() + kMarchedPerTask - 1) / kMarchedPerTask;
@@ -168,7 +163,10 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
             const size_t end = std::min(marched.size(), (task + 1) * kMarchedPerTask);
             for (size_t i = task * kMarchedPerTask; i < end; ++i) {
                 const uint32_t p = marched[i];
-                scatter[p] = march->scatter(scene.camera.position, plan.dir[p], plan.distance[p]);
+                const glm::dvec3 v = reference::cameraRayDirection(scene.camera, width, height,
+                                                                   p % width, p / width);
+                storeRgb(out.scatter.data, p,
+                         march->scatter(scene.camera.position, v, plan.distance[p]));
             }
             return;
         }
@@ -178,16 +176,11 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
         if (sliceRays.empty()) {
             return;
         }
-        const SliceCounts counts = integrateSlice(frame, row, sliceRays, map, scatter);
+        const SliceCounts counts = integrateSlice(frame, row, sliceRays, out.scatter.data);
         ++slicesUsed;
         columnsUsed += counts.columns;
         removals += counts.removals;
     });
-    for (size_t p = 0; p < local.pixels; ++p) {
-        for (int c = 0; c < 3; ++c) {
-            out.scatter.data[p * 3 + size_t(c)] = scatter[p][c];
-        }
-    }
     local.slices = slicesUsed;
     local.columns = columnsUsed;
     local.removals = removals;

@@ -39,10 +39,13 @@ struct SliceCounts {
     size_t removals = 0;  ///< of them, turned shadowed by the slice's last ray
 };
 
-/// Rectifies into row `row` of `map` the columns the rays read (up to the largest c_end),
-/// sorts `rays` by (beta, pixel), and writes each ray's in-scattered radiance to
-/// scatter[ray.pixel]. Touches no other row of `map` and no other pixel.
+/// image[3 pixel + c] = value[c] for c = R, G, B.
+void storeRgb(std::span<float> image, size_t pixel, const glm::vec3& value);
+
+/// Rectifies row `row` over the columns the rays read (up to the largest c_end), sorts `rays`
+/// by (beta, pixel), and writes each ray's in-scattered radiance (R, G, B) to
+/// scatter[3 ray.pixel ..]; no other pixel is touched.
 SliceCounts integrateSlice(const SliceFrame& frame, uint32_t row, std::span<SliceRay> rays,
-                           RectifiedMap& map, std::span<glm::vec3> scatter);
+                           std::span<float> scatter);
 
 }  // namespace vs::minmax

@@ -90,39 +90,27 @@ void checkShadowMap(const scene::Scene& scene, const ShadowMapView& map) {
     }
 }
 
-RectifiedMap emptyRectifiedMap(const EpipolarSetup& setup, bool textured) {
-    RectifiedMap out;
-    out.slices = setup.slices;
-    out.columns = setup.columns;
-    out.s.assign(size_t{out.slices} * out.columns, 0.0f);
-    if (textured && !setup.directional) {
-        out.t.assign(size_t{4} * out.slices * out.columns, 0.0f);
-    }
-    return out;
-}
-
 void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
-                const reference::LightModel& light, uint32_t r, uint32_t columnEnd,
-                RectifiedMap& out) {
+                const reference::LightModel& light, uint32_t r, std::span<float> s,
+                std::span<float> t) {
     const EpipolarFrame<float> frame = setup.frameFloat();
     const glm::vec3 eye(setup.eye);
-    const bool withT = out.textured();
+    const bool withT = !t.empty() && !setup.directional;
     // The shader's arithmetic: the row's alpha and w from float uniforms.
     const float alpha = frame.alphaStart + (float(r) + 0.5f) / frame.slices * frame.alphaSpan;
     const glm::vec3 w = std::cos(alpha) * frame.u1 + std::sin(alpha) * frame.u2;
-    for (uint32_t j = 0; j < std::min(columnEnd, out.columns); ++j) {
+    for (uint32_t j = 0; j < s.size(); ++j) {
         const float c = (float(j) + 0.5f) * frame.columnWidth;
-        const size_t index = size_t{r} * out.columns + j;
         if (setup.directional) {
-            out.s[index] = rectifiedAngleDirectional(map, frame, eye, w, c);
+            s[j] = rectifiedAngleDirectional(map, frame, eye, w, c);
             continue;
         }
         const glm::vec3 dir = -frame.l * std::cos(c) + w * std::sin(c);
-        out.s[index] = rectifiedAngle(map, frame, dir, c);
+        s[j] = rectifiedAngle(map, frame, dir, c);
         if (withT) {
             const glm::dvec3 factor = light.angularFactor(glm::normalize(glm::dvec3(dir)));
-            for (int k = 0; k < 3; ++k) {
-                out.t[index * 4 + k] = static_cast<float>(factor[k]);
+            for (uint32_t k = 0; k < 3; ++k) {
+                t[size_t{j} * 4 + k] = static_cast<float>(factor[int(k)]);
             }
         }
     }
@@ -131,10 +119,19 @@ void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
 RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,
                               const ShadowMapView& map, bool textured) {
     checkShadowMap(scene, map);
-    RectifiedMap out = emptyRectifiedMap(setup, textured);
+    RectifiedMap out;
+    out.slices = setup.slices;
+    out.columns = setup.columns;
+    out.s.assign(size_t{out.slices} * out.columns, 0.0f);
+    if (textured && !setup.directional) {
+        out.t.assign(size_t{4} * out.slices * out.columns, 0.0f);
+    }
     const reference::LightModel light(scene);
+    const size_t width = out.columns;
     for (uint32_t r = 0; r < out.slices; ++r) {
-        rectifyRow(setup, map, light, r, out.columns, out);
+        rectifyRow(setup, map, light, r, std::span(out.s).subspan(r * width, width),
+                   out.textured() ? std::span(out.t).subspan(r * width * 4, width * 4)
+                                  : std::span<float>());
     }
     return out;
 }

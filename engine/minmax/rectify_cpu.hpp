@@ -48,16 +48,13 @@ float rectifiedAngleDirectional(const ShadowMapView& map, const EpipolarFrame<fl
 /// Throws vs::Error unless `map` is a whole shadow map of the scene's light type.
 void checkShadowMap(const scene::Scene& scene, const ShadowMapView& map);
 
-/// A map of the setup's rows and columns, all zero, with T when `textured` (never for a
-/// directional light): what rectifyRow fills.
-RectifiedMap emptyRectifiedMap(const EpipolarSetup& setup, bool textured);
-
-/// Rectifies row `row` of `out` over the columns [0, columnEnd) (S, and T when `out` has it);
-/// `light` is the scene's light model (spot falloff and projector). Rows are independent:
-/// threads may fill different rows of one map at once.
+/// Rectifies row `row` over the columns [0, s.size()): S into `s` and, unless `t` is empty
+/// (or the light directional), T into `t` (RGBA per column); `light` is the scene's light
+/// model (spot falloff and projector). Rows are independent: threads may fill different rows
+/// at once.
 void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
-                const reference::LightModel& light, uint32_t row, uint32_t columnEnd,
-                RectifiedMap& out);
+                const reference::LightModel& light, uint32_t row, std::span<float> s,
+                std::span<float> t);
 
 /// Rectifies S for every row and column; `textured` also fills T (spot lights: always).
 RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,
