@@ -7,20 +7,41 @@
 
 namespace vs::render {
 
-FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& progress,
-                                double* relativeErrorEstimate) {
-    const uint32_t w = in.settings.width;
-    const uint32_t h = in.settings.height;
-
+reference::SurfaceDistance readBackSurfaces(const ReferenceInputs& in) {
     // The camera pass writes 0 where a ray meets no surface; the reference reads negative
     // values as "none" (0 would be a surface at the eye).
-    FloatImage distances = FloatImage::make(w, h, {"Z"});
+    FloatImage distances = FloatImage::make(in.settings.width, in.settings.height, {"Z"});
     for (size_t i = 0; i < distances.data.size(); ++i) {
         const float d = in.surfaceDistance.at(i);
         distances.data[i] = d > 0.0f ? d : -1.0f;
     }
-    reference::SurfaceDistance surfaces =
-        reference::surfacesFromDistanceMap(std::move(distances), in.scene.camera);
+    return reference::surfacesFromDistanceMap(std::move(distances), in.scene.camera);
+}
+
+FloatImage composeAov(const ReferenceInputs& in, FloatImage scatter, FloatImage transmittance) {
+    switch (in.settings.aov) {
+        case Aov::Scatter:
+            return scatter;
+        case Aov::Transmittance:
+            return transmittance;
+        case Aov::Final:
+            break;
+    }
+    FloatImage out = std::move(scatter);
+    for (size_t p = 0; p < size_t(in.settings.width) * in.settings.height; ++p) {
+        for (size_t c = 0; c < 3; ++c) {
+            const float surface = in.surfaceRadiance.empty() ? 0.0f : in.surfaceRadiance[p * 4 + c];
+            out.data[p * 3 + c] += surface * transmittance.data[p * 3 + c];
+        }
+    }
+    return out;
+}
+
+FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& progress,
+                                double* relativeErrorEstimate) {
+    const uint32_t w = in.settings.width;
+    const uint32_t h = in.settings.height;
+    reference::SurfaceDistance surfaces = readBackSurfaces(in);
 
     std::unique_ptr<reference::Visibility> visibility;
     if (in.settings.referenceExact) {
@@ -53,22 +74,7 @@ FloatImage renderReferenceFrame(const ReferenceInputs& in, const ProgressFn& pro
         }
         *relativeErrorEstimate = scatter > 0.0 ? estimate / scatter : 0.0;
     }
-    switch (in.settings.aov) {
-        case Aov::Scatter:
-            return std::move(images.scatter);
-        case Aov::Transmittance:
-            return std::move(images.transmittance);
-        case Aov::Final:
-            break;
-    }
-    FloatImage out = std::move(images.scatter);
-    for (size_t p = 0; p < size_t(w) * h; ++p) {
-        for (size_t c = 0; c < 3; ++c) {
-            const float surface = in.surfaceRadiance.empty() ? 0.0f : in.surfaceRadiance[p * 4 + c];
-            out.data[p * 3 + c] += surface * images.transmittance.data[p * 3 + c];
-        }
-    }
-    return out;
+    return composeAov(in, std::move(images.scatter), std::move(images.transmittance));
 }
 
 }  // namespace vs::render

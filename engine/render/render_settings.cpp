@@ -1,9 +1,12 @@
 #include "render/render_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "core/error.hpp"
 #include "dx9/profile.hpp"
+#include "minmax/incremental_integration.hpp"
 
 namespace vs::render {
 
@@ -15,8 +18,18 @@ const char* toString(Method method) {
             return "reference";
         case Method::Minmax:
             return "minmax";
+        case Method::Incremental:
+            return "incremental";
     }
     return "?";
+}
+
+bool runsOnCpu(Method method) {
+    return method == Method::Reference || method == Method::Incremental;
+}
+
+uint32_t defaultCpuThreads() {
+    return std::max(1u, std::thread::hardware_concurrency());
 }
 
 const char* toString(Aov aov) {
@@ -49,8 +62,11 @@ void validateSettings(const RenderSettings& s) {
     if (!(s.exposure >= 0.0f) || std::isinf(s.exposure)) {
         fail("--exposure {}: must be finite and >= 0", s.exposure);
     }
-    if (s.method == Method::Minmax) {
+    if (s.method == Method::Minmax || s.method == Method::Incremental) {
         minmax::validateMinmaxSettings(s.minmax);
+    }
+    if (s.threads == 0 || s.threads > minmax::kMaxCpuThreads) {
+        fail("--threads {}: must be between 1 and {}", s.threads, minmax::kMaxCpuThreads);
     }
 }
 

@@ -9,10 +9,15 @@
 
 namespace vs::render {
 
-enum class Method { Raymarch, Reference, Minmax };
+enum class Method { Raymarch, Reference, Minmax, Incremental };
 enum class Aov { Final, Scatter, Transmittance };
 
 const char* toString(Method method);
+/// The methods whose in-scattering the CPU computes from the read-back shadow map and camera
+/// distances (reference, incremental); the others render it on the GPU.
+bool runsOnCpu(Method method);
+/// std::thread::hardware_concurrency, at least 1: the default of RenderSettings::threads.
+uint32_t defaultCpuThreads();
 const char* toString(Aov aov);
 
 struct RenderSettings {
@@ -29,8 +34,9 @@ struct RenderSettings {
     bool referenceExact = false;
     /// Also tone-map the final AOV on the GPU (the tonemap pass) into display codes.
     bool display = false;
-    float exposure = 1.0f;          ///< of the tone curve (engine/image/tonemap.hpp)
-    minmax::MinmaxSettings minmax;  ///< --method minmax
+    float exposure = 1.0f;                   ///< of the tone curve (engine/image/tonemap.hpp)
+    minmax::MinmaxSettings minmax;           ///< --method minmax and incremental
+    uint32_t threads = defaultCpuThreads();  ///< --method incremental: CPU threads
 };
 
 /// Checks ranges; throws vs::Error naming the setting (as its command-line flag).

@@ -13,6 +13,7 @@
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "passes/tonemap/tonemap_pass.hpp"
 #include "render/frame_uniforms.hpp"
+#include "render/incremental_frame.hpp"
 #include "render/reference_frame.hpp"
 #include "scene/light_projection.hpp"
 #include "vk/buffer.hpp"
@@ -89,7 +90,7 @@ struct Renderer::Impl {
     };
 
     static bool wantsDisplay(const RenderSettings& s) {
-        return s.display && s.aov == Aov::Final && s.method != Method::Reference;
+        return s.display && s.aov == Aov::Final && !runsOnCpu(s.method);
     }
 
     void writeUniforms(const RenderSettings& settings) {
@@ -99,12 +100,12 @@ struct Renderer::Impl {
         std::memcpy(frameBuffer.mapped(), &uniforms, sizeof(uniforms));
     }
 
-    /// Builds the frame into `graph`. The GPU methods read back the requested AOV; the
-    /// reference method reads back the shadow map and the surface distances for the CPU.
+    /// Builds the frame into `graph`. The GPU methods read back the requested AOV; the CPU
+    /// methods read back the shadow map and the surface distances.
     void buildFrame(fg::FrameGraph& graph, const RenderSettings& settings, Outputs& outputs) {
         const uint32_t w = settings.width;
         const uint32_t h = settings.height;
-        const bool reference = settings.method == Method::Reference;
+        const bool cpuMethod = runsOnCpu(settings.method);
         // A frame's min-max state lives until the next frame; any other frame has none.
         minmax.reset();
         const fg::Access& readable = fg::access::kTransferSrc;
@@ -112,7 +113,7 @@ struct Renderer::Impl {
         fg::ImageHandle shadowTarget;
         passes::CameraOutputs cameraTargets;
         fg::ImageHandle aovTarget;
-        if (reference) {
+        if (cpuMethod) {
             if (scene.hasGeometry()) {
                 outputs.shadowMap = std::make_unique<vk::Image>(
                     context, passes::shadowMapDesc(projection, settings.shadowSize), kOutputUsage);
@@ -147,7 +148,7 @@ struct Renderer::Impl {
         }
         const passes::CameraOutputs camera =
             passes::addCameraPass(graph, resources, w, h, shadowMap, cameraTargets);
-        if (reference) {
+        if (cpuMethod) {
             return;
         }
 
@@ -259,7 +260,7 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     result.passes = medianTimes(frames);
 
     const fg::Access& readable = fg::access::kTransferSrc;
-    if (settings.method != Method::Reference) {
+    if (!runsOnCpu(settings.method)) {
         const std::vector<float> aov = vk::readbackFloats(impl.context, *outputs.aov, readable);
         result.image = rgbFromRgba(aov, settings.width, settings.height);
         if (impl.minmax && impl.scene.medium) {
@@ -309,6 +310,12 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
                 vk::readbackFloats(impl.context, *outputs.shadowMap, readable, 0, face);
             inputs.shadowMap.insert(inputs.shadowMap.end(), texels.begin(), texels.end());
         }
+    }
+    if (settings.method == Method::Incremental) {
+        minmax::IncrementalStats stats;
+        result.image = renderIncrementalFrame(inputs, runs, &stats);
+        result.incremental = stats;
+        return result;
     }
     double estimate = 0.0;
     result.image = renderReferenceFrame(inputs, progress, &estimate);

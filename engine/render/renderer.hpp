@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "image/float_image.hpp"
+#include "minmax/incremental_integration.hpp"
 #include "render/render_settings.hpp"
 #include "scene/scene.hpp"
 #include "vk/gpu_timer.hpp"
@@ -43,6 +44,9 @@ struct FrameResult {
     /// With --method reference: the integrator's error bound over the image, relative to
     /// the in-scattered radiance (sum of per-pixel bounds / sum of scatter).
     std::optional<double> referenceErrorEstimate;
+    /// With --method incremental: what the CPU method did; its wall ms (readback excluded)
+    /// are the median of the timed runs when timed (Renderer::render).
+    std::optional<minmax::IncrementalStats> incremental;
 };
 
 class Renderer {
@@ -53,7 +57,7 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     /// Renders one frame. `timedFrames` > 0 runs a warm-up frame first, then that many
-    /// frames, and reports the per-pass median.
+    /// frames, and reports the per-pass median (the CPU part of --method incremental too).
     FrameResult render(const RenderSettings& settings, uint32_t timedFrames = 0,
                        const ProgressFn& progress = {});
 

@@ -59,7 +59,7 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     result.light = scene::toString(scene.light.type);
     // Two renderers: a Renderer keeps the min-max frame state of its last min-max frame and
     // builds min-max passes again for a later --method raymarch frame (renderer.cpp), so the
-    // ray march gets one that never renders min-max.
+    // ray march (and the CPU methods) get one that never renders min-max.
     render::Renderer marcher(context, scene);
     render::Renderer minmaxRenderer(context, scene);
 
@@ -86,6 +86,11 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
         fail("{}: the min-max image has NaN or infinite samples (or the reference is black)",
              result.name);
     }
+
+    s.method = render::Method::Incremental;
+    s.threads = config.cpuThreads;
+    result.incrementalError = relativeError(marcher.render(s).image, reference);
+    log(fmt::format("{}: incremental error {:.4g}", result.name, result.incrementalError));
 
     start = Clock::now();
     std::map<uint32_t, double> errors;  // the bisection revisits the bracket's ends
@@ -144,6 +149,12 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     result.minmaxAtTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
     log(fmt::format("{}: minmax {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
                     timed.width, timed.height, result.minmax.scatterMs, result.minmax.frameMs));
+    timed.method = render::Method::Incremental;
+    timed.threads = config.cpuThreads;
+    result.incremental =
+        marcher.render(timed, config.frames).incremental.value_or(minmax::IncrementalStats{});
+    log(fmt::format("{}: incremental {}x{}: {:.1f} ms on the CPU ({} threads)", result.name,
+                    timed.width, timed.height, result.incremental.totalMs, config.cpuThreads));
     timed.method = render::Method::Raymarch;
     timed.steps = result.raymarchSteps;
     result.raymarch = summarise(marcher.render(timed, config.frames).passes);

@@ -1,7 +1,8 @@
 #pragma once
 // Min-max against ray marching at equal error, one scene at a time: the error of each method
 // against the CPU reference, the fewest ray-march steps that reach min-max's error, and the GPU
-// time of both at the timing resolution.
+// time of both at the timing resolution; beside them incremental integration's error and CPU
+// time.
 
 #include <cstdint>
 #include <filesystem>
@@ -34,6 +35,8 @@ struct BenchConfig {
     /// integration alone, and the timed frames use the map the error was measured with.
     uint32_t shadowSize = 1024;
     uint32_t frames = 5;  ///< timed frames after the warm-up; the median is reported
+    /// CPU threads of --method incremental.
+    uint32_t cpuThreads = render::defaultCpuThreads();
     uint32_t minSteps = 8;
     uint32_t maxSteps = 16384;
 };
@@ -62,6 +65,10 @@ struct SceneResult {
     std::vector<StepsTrial> trials;  ///< in the order they ran
     MethodTiming minmax;
     MethodTiming raymarch;
+    /// Incremental integration (CPU, same settings as min-max): its error at the error size,
+    /// and what it did at the timing size, totalMs the median wall ms of the CPU method.
+    double incrementalError = 0.0;
+    minmax::IncrementalStats incremental;
     /// What min-max did (terms, bound hits, marched pixels) in the error and the timed frames.
     render::MinmaxReport minmaxAtErrorSize;
     render::MinmaxReport minmaxAtTimingSize;

@@ -17,6 +17,8 @@
 #include "bench.hpp"
 #include "core/atomic_write.hpp"
 #include "core/error.hpp"
+#include "minmax/incremental_integration.hpp"
+#include "render/render_settings.hpp"
 #include "report.hpp"
 #include "vk/context.hpp"
 
@@ -35,6 +37,7 @@ struct Options {
     std::string size = "512x512";
     uint32_t shadowSize = 1024;
     uint32_t frames = 5;
+    uint32_t threads = vs::render::defaultCpuThreads();
     std::vector<std::string> only;
     std::string json;
     std::string device;
@@ -114,6 +117,10 @@ int run(const Options& o, const std::string& command) {
     info.config.timingSize = parseSize(o.size, "--size");
     info.config.shadowSize = o.shadowSize;
     info.config.frames = o.frames;
+    if (o.threads == 0 || o.threads > vs::minmax::kMaxCpuThreads) {
+        vs::fail("--threads {}: must be between 1 and {}", o.threads, vs::minmax::kMaxCpuThreads);
+    }
+    info.config.cpuThreads = o.threads;
     const std::vector<std::string> names = selectScenes(o.only);
     std::vector<std::filesystem::path> files;
     for (const std::string& name : names) {
@@ -153,7 +160,8 @@ int parseAndRun(int argc, char** argv) {
         "volshadow-bench: the 1D min-max method against ray marching at equal error. Per "
         "shipped scene: the error of --method minmax against the CPU reference (scatter AOV, "
         "same shadow map), the fewest ray-march steps reaching it (doubling from 8 to 16384, "
-        "then bisection), and the GPU time of both per pass. Prints a markdown report.\n"
+        "then bisection), and the GPU time of both per pass; beside them the error and CPU time "
+        "of --method incremental. Prints a markdown report.\n"
         "Exit codes: 0 success; 1 bad input or a rendering failure; 2 malformed command line."};
     app.add_option("--scenes", o.scenes, "folder of the shipped scenes")->capture_default_str();
     app.add_option("--error-size", o.errorSize,
@@ -165,6 +173,8 @@ int parseAndRun(int argc, char** argv) {
                    "shadow map side (each cube face for a point light), errors and timings")
         ->capture_default_str();
     app.add_option("--frames", o.frames, "timed frames after the warm-up; the median is reported")
+        ->capture_default_str();
+    app.add_option("--threads", o.threads, "CPU threads of incremental integration")
         ->capture_default_str();
     app.add_option("--only", o.only, "run only this scene (repeatable), e.g. --only colonnade");
     app.add_option("--json", o.json,

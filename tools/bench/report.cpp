@@ -87,20 +87,24 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     out += fmt::format(
         "Error: relative L1 of the scatter AOV at {}x{} against the CPU reference on the same "
         "{} shadow map. Time: GPU ms at {}x{}, {} shadow map, median of {} frames after a "
-        "warm-up frame.\n\n",
+        "warm-up frame. Incremental integration: the same error, and CPU wall ms of the method "
+        "itself on {} threads (no readback), median of {} runs after a warm-up run.\n\n",
         c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
-        c.timingSize.height, c.shadowSize, c.frames);
+        c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
     out +=
         "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
-        "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame |\n";
-    out += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame | "
+        "incremental error | incremental CPU ms |\n";
+    out += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const SceneResult& r : results) {
         out += fmt::format(
-            "| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} |\n", r.name,
-            r.light, percent(r.minmaxError), stepsCell(r), percent(r.raymarchError),
+            "| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} | {} | {:.1f} "
+            "|\n",
+            r.name, r.light, percent(r.minmaxError), stepsCell(r), percent(r.raymarchError),
             r.minmax.scatterMs, r.minmax.frameMs, r.raymarch.scatterMs, r.raymarch.frameMs,
             ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
-            ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached));
+            ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached),
+            percent(r.incrementalError), r.incremental.totalMs);
     }
 
     out += fmt::format("\nMin-max GPU ms per pass at {}x{} (* = scattering part):\n\n",
@@ -167,6 +171,12 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
                           {"minmax_at_error_size", minmaxReportJson(r.minmaxAtErrorSize)},
                           {"minmax_at_timing_size", minmaxReportJson(r.minmaxAtTimingSize)},
                           {"raymarch", timingJson(r.raymarch)},
+                          {"incremental_error", r.incrementalError},
+                          {"incremental",
+                           {{"cpu_ms", r.incremental.totalMs},
+                            {"cpu_setup_ms", r.incremental.setupMs},
+                            {"marched_pixels", r.incremental.marchedPixels},
+                            {"pixels", r.incremental.pixels}}},
                           {"ratio_scatter", r.raymarch.scatterMs / r.minmax.scatterMs},
                           {"ratio_frame", r.raymarch.frameMs / r.minmax.frameMs},
                           {"reference_seconds", r.referenceSeconds},
@@ -183,6 +193,7 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
         {"timing_size", {c.timingSize.width, c.timingSize.height}},
         {"shadow_size", c.shadowSize},
         {"frames", c.frames},
+        {"cpu_threads", c.cpuThreads},
         {"statistic", "median after a warm-up frame"},
         {"step_search", {{"min", c.minSteps}, {"max", c.maxSteps}}},
         {"scenes", scenes}};

@@ -37,8 +37,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command.add_option("scene", o.scenePath,
                        "glTF 2.0 scene (.gltf or .glb); default: the built-in colonnade scene");
     command.add_option("--size", o.size, "output size WIDTHxHEIGHT")->capture_default_str();
-    command.add_option("--method", o.method, "raymarch | reference | minmax")
-        ->check(CLI::IsMember({"raymarch", "reference", "minmax"}))
+    command
+        .add_option("--method", o.method,
+                    "raymarch | reference | minmax | incremental (incremental integration on "
+                    "the CPU, on min-max's rectified map and tables)")
+        ->check(CLI::IsMember({"raymarch", "reference", "minmax", "incremental"}))
         ->capture_default_str();
     command.add_option("--steps", o.settings.steps, "ray-march steps per camera ray")
         ->capture_default_str();
@@ -67,7 +70,7 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
                     "every GPU pass)")
         ->check(CLI::IsMember({"shadow-map", "exact"}))
         ->capture_default_str();
-    const std::string mm = "Min-max method (--method minmax)";
+    const std::string mm = "Min-max and incremental methods (--method minmax, incremental)";
     minmax::MinmaxSettings& m = o.settings.minmax;
     command
         .add_option("--slices", m.slices,
@@ -117,6 +120,12 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
                     "and counted")
         ->capture_default_str()
         ->group(mm);
+    command
+        .add_option("--threads", o.settings.threads,
+                    "CPU threads of --method incremental (slices are shared among them; the "
+                    "image does not depend on the count), 1..256")
+        ->capture_default_str()
+        ->group(mm);
     command.add_option("--device", o.context.device,
                        "Vulkan device by index or name substring (default lavapipe; also "
                        "VOLSHADOW_DEVICE)");
@@ -158,9 +167,10 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
     }
     s.width = parseSide(o.size.substr(0, x), o.size);
     s.height = parseSide(o.size.substr(x + 1), o.size);
-    s.method = o.method == "reference" ? render::Method::Reference
-               : o.method == "minmax"  ? render::Method::Minmax
-                                       : render::Method::Raymarch;
+    s.method = o.method == "reference"     ? render::Method::Reference
+               : o.method == "minmax"      ? render::Method::Minmax
+               : o.method == "incremental" ? render::Method::Incremental
+                                           : render::Method::Raymarch;
     s.path = o.path == "compute" ? fg::PassForm::Compute : fg::PassForm::Fragment;
     s.aov = o.aov == "scatter"         ? render::Aov::Scatter
             : o.aov == "transmittance" ? render::Aov::Transmittance

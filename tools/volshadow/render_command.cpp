@@ -40,6 +40,16 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
                         {"method", render::toString(s.method)},
                         {"width", s.width},
                         {"height", s.height}};
+    if (result.incremental) {
+        const minmax::IncrementalStats& m = *result.incremental;
+        json["incremental"] = {{"cpu_ms", m.totalMs},
+                               {"cpu_setup_ms", m.setupMs},
+                               {"threads", m.threads},
+                               {"terms", m.terms},
+                               {"svd_residual", m.residual},
+                               {"pixels", m.pixels},
+                               {"marched_pixels", m.marchedPixels}};
+    }
     if (result.minmax) {
         const render::MinmaxReport& m = *result.minmax;
         json["minmax"] = {{"terms", m.terms},
@@ -90,6 +100,14 @@ int run(RenderOptions& o) {
                    "bound, {} ray-marched near the epipole\n",
                    m.terms, m.residual, m.boundHits, m.pixels, m.marchedPixels);
     }
+    if (result.incremental) {
+        const minmax::IncrementalStats& m = *result.incremental;
+        fmt::print(stderr,
+                   "incremental: {} SVD terms (residual {:.2g}), {} of {} pixels ray-marched near "
+                   "the epipole, {:.1f} ms on the CPU ({} threads{})\n",
+                   m.terms, m.residual, m.marchedPixels, m.pixels, m.totalMs, m.threads,
+                   timed ? fmt::format(", median of {}", o.repeat) : std::string());
+    }
     if (!result.display.empty()) {
         // The tone curve maps NaN to black: check the linear image it came from instead.
         if (const size_t bad = countNonFinite(result.image); bad > 0) {
@@ -124,7 +142,8 @@ RunFn addRenderCommand(CLI::App& app) {
     command->add_option("--exposure", options->exposure, "exposure before the PNG tone curve")
         ->capture_default_str();
     command->add_option("--timings", options->timings,
-                        "write per-pass GPU times of the frame as JSON (after a warm-up frame)");
+                        "write per-pass GPU times of the frame as JSON (after a warm-up frame); "
+                        "--method incremental adds its CPU time");
     command
         ->add_option("--repeat", options->repeat,
                      "with --timings: time this many frames and report the median")
