@@ -52,6 +52,11 @@ no_file "no output for a bad override" "$work/g.exr"
 expect "minmax renders and reports its counts" 0 "hit the traversal bound" -- "$bin" render --validate --method minmax --size 32x24 --slices 64 --columns 64 -o "$work/mm.exr"
 expect "minmax setting out of range" 1 "--slices" -- "$bin" render --method minmax --slices 5000 -o "$work/mm2.exr"
 no_file "no output for a bad minmax setting" "$work/mm2.exr"
+expect "incremental renders and reports its CPU time" 0 "ms on the CPU \(2 threads" -- "$bin" render --validate --method incremental --size 32x24 --slices 64 --columns 64 --threads 2 -o "$work/inc.exr"
+checks=$((checks + 1))
+[ -s "$work/inc.exr" ] && echo "ok   incremental output written" || { echo "FAIL incremental output"; failures=$((failures + 1)); }
+expect "incremental refuses --threads 0" 1 "--threads 0" -- "$bin" render --method incremental --threads 0 -o "$work/inc0.exr"
+no_file "no output for a bad --threads" "$work/inc0.exr"
 expect "malformed flag" 2 "" -- "$bin" render --steps many -o "$work/x.exr"
 expect "no subcommand" 2 "" -- "$bin"
 expect "graph prints passes" 0 "raymarch" -- "$bin" graph --size 16x16

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
@@ -151,6 +152,40 @@ TEST_F(Render, GraphHoldsOnlyThePassesTheSceneNeeds) {
     dry.medium.reset();
     const std::string noMedium = passes(dry, render::Aov::Final);
     EXPECT_EQ(noMedium.find("raymarch"), std::string::npos) << noMedium;
+}
+
+TEST_F(Render, IncrementalMatchesTheReferenceOnTheReadBackMap) {
+    // --method incremental through the renderer: the same read-back shadow map and camera
+    // distances as --method reference, the AOVs composed alike (transmittance: the same
+    // exp(-sigma_t d)); the empty scene (no geometry)
+    // takes the stand-in map where nothing occludes. Bounds: the scatter AOV's measured error
+    // (the larger of the two) times 1.5, the empty scene's times 2; the method itself is
+    // bounded in tests/unit/minmax_incremental_test.cpp.
+    const std::pair<scene::Scene, double> cases[] = {
+        {occluderScene(scene::LightType::Point), 0.0009},         // measured 0.057%
+        {occluderScene(scene::LightType::Spot), 0.007},           // 0.47%
+        {occluderScene(scene::LightType::Directional), 0.00025},  // 0.015%
+        {emptyScene(), 0.0001},                                   // 0.0051%
+    };
+    for (const auto& [s, bound] : cases) {
+        render::Renderer renderer(context(), s);
+        for (const render::Aov aov :
+             {render::Aov::Scatter, render::Aov::Final, render::Aov::Transmittance}) {
+            render::RenderSettings settings = smallSettings(render::Method::Reference, aov, 1);
+            const FloatImage reference = renderer.render(settings).image;
+            settings.method = render::Method::Incremental;
+            settings.minmax.slices = 256;
+            settings.minmax.columns = 256;
+            settings.threads = 2;
+            const render::FrameResult frame = renderer.render(settings);
+            ASSERT_TRUE(frame.incremental.has_value());
+            EXPECT_EQ(frame.incremental->pixels, size_t{settings.width} * settings.height);
+            const double e = relativeL1(frame.image, reference);
+            std::cout << s.source << " " << scene::toString(s.light.type) << " "
+                      << render::toString(aov) << ": incremental vs reference " << e << "\n";
+            EXPECT_LT(e, bound) << s.source << " " << scene::toString(s.light.type);
+        }
+    }
 }
 
 TEST_F(Render, ReferenceMatchesClosedFormWithoutOccluders) {
