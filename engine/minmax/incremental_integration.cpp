@@ -72,6 +72,37 @@ PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
     return plan;
 }
 
+/// The traversed rays grouped by slice (pixel order kept within each) and the fallback
+/// pixels, in pixel order.
+struct SliceGroups {
+    std::vector<size_t> begin;  ///< slices + 1: slice r's rays are rays[begin[r], begin[r + 1])
+    std::vector<SliceRay> rays;
+    std::vector<uint32_t> marched;
+};
+
+SliceGroups groupBySlice(const PixelPlan& plan, uint32_t slices) {
+    SliceGroups g;
+    g.begin.assign(size_t{slices} + 1, 0);
+    for (size_t p = 0; p < plan.row.size(); ++p) {
+        if (plan.row[p] == kMarched) {
+            g.marched.push_back(static_cast<uint32_t>(p));
+        } else {
+            ++g.begin[size_t(plan.row[p]) + 1];
+        }
+    }
+    for (uint32_t r = 0; r < slices; ++r) {
+        g.begin[r + 1] += g.begin[r];
+    }
+    g.rays.resize(g.begin.back());
+    std::vector<size_t> cursor(g.begin.begin(), g.begin.end() - 1);
+    for (size_t p = 0; p < plan.row.size(); ++p) {
+        if (plan.row[p] != kMarched) {
+            g.rays[cursor[size_t(plan.row[p])]++] = plan.ray[p];
+        }
+    }
+    return g;
+}
+
 }  // namespace
 
 IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width, uint32_t height,
@@ -125,38 +156,18 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
         return out;
     }
 
-    // Rays by slice (counting sort, pixel order kept), and the fallback pixels.
-    std::vector<size_t> sliceBegin(size_t{setup.slices} + 1, 0);
-    std::vector<uint32_t> marched;
-    for (size_t p = 0; p < local.pixels; ++p) {
-        if (plan.row[p] == kMarched) {
-            marched.push_back(static_cast<uint32_t>(p));
-        } else {
-            ++sliceBegin[size_t(plan.row[p]) + 1];
-        }
-    }
-    for (uint32_t r = 0; r < setup.slices; ++r) {
-        sliceBegin[r + 1] += sliceBegin[r];
-    }
-    std::vector<SliceRay> rays(sliceBegin.back());
-    {
-        std::vector<size_t> cursor(sliceBegin.begin(), sliceBegin.end() - 1);
-        for (size_t p = 0; p < local.pixels; ++p) {
-            if (plan.row[p] != kMarched) {
-                rays[cursor[size_t(plan.row[p])]++] = plan.ray[p];
-            }
-        }
-    }
-    local.marchedPixels = marched.size();
+    SliceGroups groups = groupBySlice(plan, setup.slices);
+    local.marchedPixels = groups.marched.size();
 
     const reference::LightModel light(scene);
     std::optional<FallbackMarch> march;  // copies the shadow map: only when a pixel needs it
-    if (!marched.empty()) {
+    if (!groups.marched.empty()) {
         march.emplace(scene, shadowMap);
     }
     const SliceFrame frame{scene, setup, tablesOrNull, shadowMap, light};
     std::atomic<size_t> slicesUsed{0}, columnsUsed{0}, removals{0};
     // The fallback pixels first: they cost the most per task.
+    const std::vector<uint32_t>& marched = groups.marched;
     const size_t marchTasks = (marched.size() + kMarchedPerTask - 1) / kMarchedPerTask;
     parallelFor(marchTasks + setup.slices, threads, [&](size_t task) {
         if (task < marchTasks) {
@@ -171,8 +182,8 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
             return;
         }
         const auto row = static_cast<uint32_t>(task - marchTasks);
-        const std::span<SliceRay> sliceRays(rays.data() + sliceBegin[row],
-                                            sliceBegin[row + 1] - sliceBegin[row]);
+        const std::span<SliceRay> sliceRays(groups.rays.data() + groups.begin[row],
+                                            groups.begin[row + 1] - groups.begin[row]);
         if (sliceRays.empty()) {
             return;
         }
