@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,17 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double cpuMsSince(std::clock_t start) {
+    return 1000.0 * double(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
+/// CPU time of the calling thread, in nanoseconds.
+int64_t threadCpuNs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return int64_t{t.tv_sec} * 1000000000 + t.tv_nsec;
 }
 
 /// Fallback pixels per task: a few hundred microseconds of work each, so that the tasks
@@ -111,6 +123,7 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
                                        const MinmaxSettings& settings, uint32_t threads,
                                        IncrementalStats* stats) {
     const Clock::time_point start = Clock::now();
+    const std::clock_t cpuStart = std::clock();
     validateMinmaxSettings(settings);
     if (threads == 0 || threads > kMaxCpuThreads) {
         fail("--threads {}: must be between 1 and {}", threads, kMaxCpuThreads);
@@ -150,6 +163,7 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
     }
     if (dark) {
         local.totalMs = msSince(start);
+        local.cpuMs = cpuMsSince(cpuStart);
         if (stats) {
             *stats = local;
         }
@@ -166,11 +180,13 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
     }
     const SliceFrame frame{scene, setup, tablesOrNull, shadowMap, light};
     std::atomic<size_t> slicesUsed{0}, columnsUsed{0}, removals{0};
+    std::atomic<int64_t> fallbackNs{0};
     // The fallback pixels first: they cost the most per task.
     const std::vector<uint32_t>& marched = groups.marched;
     const size_t marchTasks = (marched.size() + kMarchedPerTask - 1) / kMarchedPerTask;
     parallelFor(marchTasks + setup.slices, threads, [&](size_t task) {
         if (task < marchTasks) {
+            const int64_t taskStart = threadCpuNs();
             const size_t end = std::min(marched.size(), (task + 1) * kMarchedPerTask);
             for (size_t i = task * kMarchedPerTask; i < end; ++i) {
                 const uint32_t p = marched[i];
@@ -179,6 +195,7 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
                 storeRgb(out.scatter.data, p,
                          march->scatter(scene.camera.position, v, plan.distance[p]));
             }
+            fallbackNs += threadCpuNs() - taskStart;
             return;
         }
         const auto row = static_cast<uint32_t>(task - marchTasks);
@@ -195,7 +212,9 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
     local.slices = slicesUsed;
     local.columns = columnsUsed;
     local.removals = removals;
+    local.fallbackCpuMs = double(fallbackNs) * 1e-6;
     local.totalMs = msSince(start);
+    local.cpuMs = cpuMsSince(cpuStart);
     if (stats) {
         *stats = local;
     }

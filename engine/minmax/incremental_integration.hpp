@@ -49,6 +49,12 @@ struct IncrementalStats {
     uint32_t threads = 0;      ///< as asked
     double setupMs = 0.0;      ///< wall ms of the epipolar setup and the SVD tables
     double totalMs = 0.0;      ///< wall ms of the whole method, setup included
+    /// CPU ms of the process during the method, every thread summed: on a machine shared with
+    /// other work the wall time grows with the load, this much less (an idle machine gives
+    /// totalMs of about cpuMs / threads).
+    double cpuMs = 0.0;
+    /// Of cpuMs, the near-epipole fallback's (the reference integrator on marchedPixels).
+    double fallbackCpuMs = 0.0;
 };
 
 struct IncrementalImages {

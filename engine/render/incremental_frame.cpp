@@ -36,7 +36,7 @@ FloatImage renderIncrementalFrame(const ReferenceInputs& in, uint32_t runs,
     }
     minmax::IncrementalImages images;
     minmax::IncrementalStats last;
-    std::vector<double> totalMs, setupMs;
+    std::vector<double> totalMs, setupMs, cpuMs, fallbackCpuMs;
     for (uint32_t run = 0; run < runs; ++run) {
         images =
             minmax::renderIncrementalCpu(in.scene, in.settings.width, in.settings.height, surfaces,
@@ -44,10 +44,14 @@ FloatImage renderIncrementalFrame(const ReferenceInputs& in, uint32_t runs,
         if (runs == 1 || run > 0) {
             totalMs.push_back(last.totalMs);
             setupMs.push_back(last.setupMs);
+            cpuMs.push_back(last.cpuMs);
+            fallbackCpuMs.push_back(last.fallbackCpuMs);
         }
     }
     last.totalMs = median(totalMs);
     last.setupMs = median(setupMs);
+    last.cpuMs = median(cpuMs);
+    last.fallbackCpuMs = median(fallbackCpuMs);
     if (stats) {
         *stats = last;
     }

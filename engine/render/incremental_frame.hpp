@@ -12,8 +12,9 @@
 namespace vs::render {
 
 /// The requested AOV. The method runs `runs` times (>= 1); `stats` (if given) receives the
-/// last run's counts with totalMs and setupMs the median of the runs after the first when
-/// there are several (the first warms the caches, as a GPU method's warm-up frame does).
+/// last run's counts, and as its times (totalMs, setupMs, cpuMs, fallbackCpuMs) the medians
+/// of the runs after the first when there are several (the first warms the caches, as a GPU
+/// method's warm-up frame does).
 FloatImage renderIncrementalFrame(const ReferenceInputs& inputs, uint32_t runs,
                                   minmax::IncrementalStats* stats = nullptr);
 

@@ -153,8 +153,9 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.threads = config.cpuThreads;
     result.incremental =
         marcher.render(timed, config.frames).incremental.value_or(minmax::IncrementalStats{});
-    log(fmt::format("{}: incremental {}x{}: {:.1f} ms on the CPU ({} threads)", result.name,
-                    timed.width, timed.height, result.incremental.totalMs, config.cpuThreads));
+    log(fmt::format("{}: incremental {}x{}: {:.1f} ms on the CPU ({} threads, {:.1f} CPU ms)",
+                    result.name, timed.width, timed.height, result.incremental.totalMs,
+                    config.cpuThreads, result.incremental.cpuMs));
     timed.method = render::Method::Raymarch;
     timed.steps = result.raymarchSteps;
     result.raymarch = summarise(marcher.render(timed, config.frames).passes);

@@ -66,7 +66,7 @@ struct SceneResult {
     MethodTiming minmax;
     MethodTiming raymarch;
     /// Incremental integration (CPU, same settings as min-max): its error at the error size,
-    /// and what it did at the timing size, totalMs the median wall ms of the CPU method.
+    /// and what it did at the timing size, its times the medians over the timed runs.
     double incrementalError = 0.0;
     minmax::IncrementalStats incremental;
     /// What min-max did (terms, bound hits, marched pixels) in the error and the timed frames.

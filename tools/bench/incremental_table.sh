@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The docs/results.md table of incremental integration: per shipped scene and image size, the
 # scatter AOV's relative L1 against the CPU reference on the same shadow map for incremental
-# integration, min-max and the ray march (default settings), and the CPU wall ms of
-# incremental integration itself (median of 5 runs after a warm-up, no readback) beside the
-# lavapipe frame ms of the other two (median of 5 frames), all measured in one run.
+# integration, min-max and the ray march (default settings), and the wall ms and CPU ms (all
+# threads summed; of that, the near-epipole fallback's) of incremental integration itself
+# (medians of 5 runs after a warm-up, no readback) beside the lavapipe frame ms of the other two (medians of 5 frames), all measured
+# in one run.
 # Usage: incremental_table.sh VOLSHADOW SCENES_DIR WORK_DIR [THREADS] [SIZES...]
 set -eu
 bin=$1
@@ -24,7 +25,7 @@ json() {  # json FILE EXPRESSION
 
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) CPUs, $threads threads"
 echo
-echo "| scene | size | incremental error | minmax error | raymarch error | incremental CPU ms | minmax frame ms | raymarch frame ms |"
+echo "| scene | size | incremental error | minmax error | raymarch error | incremental ms (wall / CPU / fallback CPU) | minmax frame ms | raymarch frame ms |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
 for size in "${sizes[@]}"; do
     for scene in colonnade window_room projector canopy unshadowed; do
@@ -38,7 +39,9 @@ for size in "${sizes[@]}"; do
         done
         echo "| $scene | $size | $(error "$w-incremental.exr" "$w-ref.exr") |" \
             "$(error "$w-minmax.exr" "$w-ref.exr") | $(error "$w-raymarch.exr" "$w-ref.exr") |" \
-            "$(json "$w-incremental.json" "d['incremental']['cpu_ms']") |" \
+            "$(json "$w-incremental.json" "d['incremental']['wall_ms']") /" \
+            "$(json "$w-incremental.json" "d['incremental']['cpu_ms']") /" \
+            "$(json "$w-incremental.json" "d['incremental']['fallback_cpu_ms']") |" \
             "$(json "$w-minmax.json" "d['total_ms']") | $(json "$w-raymarch.json" "d['total_ms']") |"
     done
 done

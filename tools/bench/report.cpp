@@ -87,24 +87,26 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     out += fmt::format(
         "Error: relative L1 of the scatter AOV at {}x{} against the CPU reference on the same "
         "{} shadow map. Time: GPU ms at {}x{}, {} shadow map, median of {} frames after a "
-        "warm-up frame. Incremental integration: the same error, and CPU wall ms of the method "
-        "itself on {} threads (no readback), median of {} runs after a warm-up run.\n\n",
+        "warm-up frame. Incremental integration: the same error, and the wall ms and CPU ms "
+        "(all threads) of the method itself on {} threads (no readback), medians of {} runs "
+        "after a warm-up run.\n\n",
         c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
         c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
     out +=
         "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
         "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame | "
-        "incremental error | incremental CPU ms |\n";
+        "incremental error | incremental ms (wall / CPU) |\n";
     out += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const SceneResult& r : results) {
         out += fmt::format(
             "| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} | {} | {:.1f} "
-            "|\n",
+            "/ "
+            "{:.1f} |\n",
             r.name, r.light, percent(r.minmaxError), stepsCell(r), percent(r.raymarchError),
             r.minmax.scatterMs, r.minmax.frameMs, r.raymarch.scatterMs, r.raymarch.frameMs,
             ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
             ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached),
-            percent(r.incrementalError), r.incremental.totalMs);
+            percent(r.incrementalError), r.incremental.totalMs, r.incremental.cpuMs);
     }
 
     out += fmt::format("\nMin-max GPU ms per pass at {}x{} (* = scattering part):\n\n",
@@ -173,8 +175,10 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
                           {"raymarch", timingJson(r.raymarch)},
                           {"incremental_error", r.incrementalError},
                           {"incremental",
-                           {{"cpu_ms", r.incremental.totalMs},
-                            {"cpu_setup_ms", r.incremental.setupMs},
+                           {{"wall_ms", r.incremental.totalMs},
+                            {"wall_setup_ms", r.incremental.setupMs},
+                            {"cpu_ms", r.incremental.cpuMs},
+                            {"fallback_cpu_ms", r.incremental.fallbackCpuMs},
                             {"marched_pixels", r.incremental.marchedPixels},
                             {"pixels", r.incremental.pixels}}},
                           {"ratio_scatter", r.raymarch.scatterMs / r.minmax.scatterMs},

@@ -42,8 +42,10 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
                         {"height", s.height}};
     if (result.incremental) {
         const minmax::IncrementalStats& m = *result.incremental;
-        json["incremental"] = {{"cpu_ms", m.totalMs},
-                               {"cpu_setup_ms", m.setupMs},
+        json["incremental"] = {{"wall_ms", m.totalMs},
+                               {"wall_setup_ms", m.setupMs},
+                               {"cpu_ms", m.cpuMs},
+                               {"fallback_cpu_ms", m.fallbackCpuMs},
                                {"threads", m.threads},
                                {"terms", m.terms},
                                {"svd_residual", m.residual},
@@ -104,9 +106,11 @@ int run(RenderOptions& o) {
         const minmax::IncrementalStats& m = *result.incremental;
         fmt::print(stderr,
                    "incremental: {} SVD terms (residual {:.2g}), {} of {} pixels ray-marched near "
-                   "the epipole, {:.1f} ms on the CPU ({} threads{})\n",
-                   m.terms, m.residual, m.marchedPixels, m.pixels, m.totalMs, m.threads,
-                   timed ? fmt::format(", median of {}", o.repeat) : std::string());
+                   "the epipole, {:.1f} ms on the CPU ({} threads; {:.1f} CPU ms, {:.1f} of them "
+                   "the near-epipole fallback's{})\n",
+                   m.terms, m.residual, m.marchedPixels, m.pixels, m.totalMs, m.threads, m.cpuMs,
+                   m.fallbackCpuMs,
+                   timed ? fmt::format("; median of {}", o.repeat) : std::string());
     }
     if (!result.display.empty()) {
         // The tone curve maps NaN to black: check the linear image it came from instead.
