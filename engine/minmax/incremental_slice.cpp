@@ -9,32 +9,13 @@
 #include "minmax/directional.hpp"
 #include "minmax/incremental_runs.hpp"
 #include "minmax/incremental_tree.hpp"
+#include "minmax/traversal_cpu.hpp"
 
 namespace vs::minmax {
 
 namespace {
 
 constexpr uint32_t kChannels = 3;
-
-/// Where a ray ends in the row, as traverseRow reads it: full columns [0, cEnd), then column
-/// cEnd over [cEnd, x], lit iff S[cLast] > beta (cLast: the last column whose centre is not
-/// beyond x; see traversal_cpu.hpp for why not cEnd's own centre).
-struct RayEnd {
-    float x = 0.0f;     ///< xEnd clamped to [0, columns]
-    float cEnd = 0.0f;  ///< min(floor(x), columns - 1)
-    float cLast = 0.0f;
-    bool partial = false;  ///< x > cEnd: the partial column has a length
-
-    RayEnd(float xEnd, uint32_t columns) {
-        const float width = float(columns);
-        x = std::clamp(xEnd, 0.0f, width);
-        cEnd = std::min(std::floor(x), width - 1.0f);
-        cLast = std::max(std::floor(x - 0.5f), 0.0f);
-        partial = x > cEnd;
-    }
-    uint32_t end() const { return static_cast<uint32_t>(cEnd); }
-    uint32_t last() const { return static_cast<uint32_t>(cLast); }
-};
 
 /// The columns that turn shadowed before the last ray (S <= maxBeta), in the order they do:
 /// increasing S, ties by column. The others stay lit for every ray of the slice.
@@ -113,7 +94,7 @@ SliceCounts integrateSlice(const SliceFrame& frame, uint32_t row, std::span<Slic
     const uint32_t mapColumns = frame.setup.columns;
     uint32_t columns = 0;  // the columns any ray reads: [0, largest c_end]
     for (const SliceRay& ray : rays) {
-        columns = std::max(columns, RayEnd(ray.xEnd, mapColumns).end() + 1);
+        columns = std::max(columns, RowEnd(ray.xEnd, mapColumns).end() + 1);
     }
     const bool textured = frame.scene.light.type == scene::LightType::Spot;
     std::vector<float> s(columns);
@@ -134,7 +115,7 @@ SliceCounts integrateSlice(const SliceFrame& frame, uint32_t row, std::span<Slic
         LitRuns runs(columns);
         for (const SliceRay& ray : rays) {
             removeUpTo(ray.beta, [&runs](uint32_t j) { runs.remove(j); });
-            const RayEnd end(ray.xEnd, mapColumns);
+            const RowEnd end(ray.xEnd, mapColumns);
             const DirectionalRay closedForm =
                 directionalRay(frame.scene, f.columnWidth, ray.sinBeta, ray.cosBeta);
             // The maximal runs of traverseRow, in its order: lit full columns below c_end,
@@ -179,7 +160,7 @@ SliceCounts integrateSlice(const SliceFrame& frame, uint32_t row, std::span<Slic
     std::array<double, kMaxTerms * kChannels> sums{};
     for (const SliceRay& ray : rays) {
         removeUpTo(ray.beta, [&tree](uint32_t j) { tree.remove(j); });
-        const RayEnd end(ray.xEnd, mapColumns);
+        const RowEnd end(ray.xEnd, mapColumns);
         tree.prefix(end.end(), sums);
         if (end.partial && s[end.last()] > ray.beta) {
             // The linear blend of the prefix sums inside column c_end, as lookupP reads it.

@@ -32,6 +32,25 @@
 
 namespace vs::minmax {
 
+/// Where a ray ends in its row (the rule above): the full columns [0, cEnd), then column cEnd
+/// over [cEnd, x], lit iff S[cLast] > beta. Incremental integration reads the same.
+struct RowEnd {
+    float x = 0.0f;        ///< xEnd clamped to [0, columns]
+    float cEnd = 0.0f;     ///< min(floor(x), columns - 1)
+    float cLast = 0.0f;    ///< max(floor(x - 1/2), 0): the last column whose centre is not beyond x
+    bool partial = false;  ///< x > cEnd: the partial column has a length
+
+    RowEnd(float xEnd, uint32_t columns) {
+        const float width = float(columns);
+        x = std::clamp(xEnd, 0.0f, width);
+        cEnd = std::min(std::floor(x), width - 1.0f);
+        cLast = std::max(std::floor(x - 0.5f), 0.0f);
+        partial = x > cEnd;
+    }
+    uint32_t end() const { return static_cast<uint32_t>(cEnd); }
+    uint32_t last() const { return static_cast<uint32_t>(cLast); }
+};
+
 struct TraversalResult {
     uint32_t iterations = 0;  ///< node reads of the walk (the partial column included)
     bool boundHit = false;    ///< the walk stopped at maxIterations and the rest was marched
@@ -43,10 +62,10 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
                             float beta, float xEnd, uint32_t maxIterations, uint32_t fallbackSteps,
                             OnRun&& onRun) {
     TraversalResult result;
-    const float width = float(map.columns);
     const float levels = float(tree.levels);
-    xEnd = std::clamp(xEnd, 0.0f, width);
-    const float cEnd = std::min(std::floor(xEnd), width - 1.0f);
+    const RowEnd end(xEnd, map.columns);
+    xEnd = end.x;
+    const float cEnd = end.cEnd;
     const float* sRow = map.s.data() + size_t{row} * map.columns;
     const auto readS = [&](float column) { return sRow[static_cast<size_t>(column)]; };
 
@@ -100,7 +119,7 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
     // is shadowed there: judging the partial column by its own centre then drops up to half
     // a column of light at every lit ray end (a quarter on average), which is most of the
     // light when the lit stretch is short (the eye next to a spot light: -9% of the image).
-    const float cLast = std::max(std::floor(xEnd - 0.5f), 0.0f);
+    const float cLast = end.cLast;
     if (c < cEnd) {
         result.boundHit = true;
         const float q = std::ceil((cEnd + 1.0f - c) / float(fallbackSteps));
@@ -112,7 +131,7 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             const float column = std::min(a + std::floor(0.5f * q), cLast);
             visit(readS(column) > beta, a);
         }
-    } else if (!covered && xEnd > cEnd) {
+    } else if (!covered && end.partial) {
         ++result.iterations;
         visit(readS(cLast) > beta, cEnd);
     }

@@ -13,12 +13,12 @@ enum class Method { Raymarch, Reference, Minmax, Incremental };
 enum class Aov { Final, Scatter, Transmittance };
 
 const char* toString(Method method);
+const char* toString(Aov aov);
 /// The methods whose in-scattering the CPU computes from the read-back shadow map and camera
 /// distances (reference, incremental); the others render it on the GPU.
 bool runsOnCpu(Method method);
 /// std::thread::hardware_concurrency, at least 1: the default of RenderSettings::threads.
 uint32_t defaultCpuThreads();
-const char* toString(Aov aov);
 
 struct RenderSettings {
     uint32_t width = 512;
