@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "minmax/epipolar_setup.hpp"
+#include "reference/light_model.hpp"
 #include "scene/light_projection.hpp"
 #include "scene/scene.hpp"
 
@@ -43,6 +44,17 @@ float rectifiedAngle(const ShadowMapView& map, const EpipolarFrame<float>& frame
 /// coordinate along l from the eye; pi where nothing occludes (or off the map).
 float rectifiedAngleDirectional(const ShadowMapView& map, const EpipolarFrame<float>& frame,
                                 const glm::vec3& eye, const glm::vec3& w, float h);
+
+/// Throws vs::Error unless `map` is a whole shadow map of the scene's light type.
+void checkShadowMap(const scene::Scene& scene, const ShadowMapView& map);
+
+/// Rectifies row `row` over the columns [0, s.size()): S into `s` and, unless `t` is empty
+/// (or the light directional), T into `t` (RGBA per column); `light` is the scene's light
+/// model (spot falloff and projector). Rows are independent: threads may fill different rows
+/// at once.
+void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
+                const reference::LightModel& light, uint32_t row, std::span<float> s,
+                std::span<float> t);
 
 /// Rectifies S for every row and column; `textured` also fills T (spot lights: always).
 RectifiedMap rectifyShadowMap(const scene::Scene& scene, const EpipolarSetup& setup,

@@ -40,6 +40,18 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
                         {"method", render::toString(s.method)},
                         {"width", s.width},
                         {"height", s.height}};
+    if (result.incremental) {
+        const minmax::IncrementalStats& m = *result.incremental;
+        json["incremental"] = {{"wall_ms", m.totalMs},
+                               {"wall_setup_ms", m.setupMs},
+                               {"cpu_ms", m.cpuMs},
+                               {"fallback_cpu_ms", m.fallbackCpuMs},
+                               {"threads", m.threads},
+                               {"terms", m.terms},
+                               {"svd_residual", m.residual},
+                               {"pixels", m.pixels},
+                               {"marched_pixels", m.marchedPixels}};
+    }
     if (result.minmax) {
         const render::MinmaxReport& m = *result.minmax;
         json["minmax"] = {{"terms", m.terms},
@@ -90,6 +102,16 @@ int run(RenderOptions& o) {
                    "bound, {} ray-marched near the epipole\n",
                    m.terms, m.residual, m.boundHits, m.pixels, m.marchedPixels);
     }
+    if (result.incremental) {
+        const minmax::IncrementalStats& m = *result.incremental;
+        fmt::print(stderr,
+                   "incremental: {} SVD terms (residual {:.2g}), {} of {} pixels ray-marched near "
+                   "the epipole, {:.1f} ms on the CPU ({} threads; {:.1f} CPU ms, {:.1f} of them "
+                   "the near-epipole fallback's{})\n",
+                   m.terms, m.residual, m.marchedPixels, m.pixels, m.totalMs, m.threads, m.cpuMs,
+                   m.fallbackCpuMs,
+                   timed ? fmt::format("; median of {}", o.repeat) : std::string());
+    }
     if (!result.display.empty()) {
         // The tone curve maps NaN to black: check the linear image it came from instead.
         if (const size_t bad = countNonFinite(result.image); bad > 0) {
@@ -126,7 +148,8 @@ RunFn addRenderCommand(CLI::App& app) {
                      "exposure before the PNG tone curve")
         ->capture_default_str();
     command->add_option("--timings", options->timings,
-                        "write per-pass GPU times of the frame as JSON (after a warm-up frame)");
+                        "write per-pass GPU times of the frame as JSON (after a warm-up frame); "
+                        "--method incremental adds its CPU time");
     command
         ->add_option("--repeat", options->repeat,
                      "with --timings: time this many frames and report the median")
