@@ -126,7 +126,7 @@ IncrementalImages renderIncrementalCpu(const scene::Scene& scene, uint32_t width
     const std::clock_t cpuStart = std::clock();
     validateMinmaxSettings(settings);
     if (threads == 0 || threads > kMaxCpuThreads) {
-        fail("--threads {}: must be between 1 and {}", threads, kMaxCpuThreads);
+        failField("threads", threads, "must be between 1 and {}", kMaxCpuThreads);
     }
     if (width == 0 || height == 0) {
         fail("renderIncrementalCpu: empty image {}x{}", width, height);

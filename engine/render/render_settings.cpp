@@ -66,7 +66,7 @@ void validateSettings(const RenderSettings& s) {
         minmax::validateMinmaxSettings(s.minmax);
     }
     if (s.threads == 0 || s.threads > minmax::kMaxCpuThreads) {
-        fail("--threads {}: must be between 1 and {}", s.threads, minmax::kMaxCpuThreads);
+        failField("threads", s.threads, "must be between 1 and {}", minmax::kMaxCpuThreads);
     }
 }
 

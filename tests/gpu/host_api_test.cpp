@@ -16,23 +16,23 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu/gpu_fixture.hpp"
+#include "host_stand_in/host_raster.hpp"
 #include "image/compare.hpp"
 #include "passes/camera/camera_pass.hpp"
 #include "passes/gpu_scene.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/light_projection.hpp"
-#include "host_stand_in/host_raster.hpp"
 #include "vk/device_requirements.hpp"
 #include "volshadow/volshadow.hpp"
 
 namespace vs::test {
 namespace {
 
-using volshadow::DepthConvention;
-using volshadow::DepthKind;
 using host_stand_in::hostDepthReadable;
 using host_stand_in::rasterDepth;
+using volshadow::DepthConvention;
+using volshadow::DepthKind;
 
 constexpr uint32_t kWidth = 64;
 constexpr uint32_t kHeight = 48;

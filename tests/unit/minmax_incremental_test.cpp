@@ -274,12 +274,13 @@ TEST(Incremental, RefusesBadInput) {
         }
         return "(no error)";
     };
-    EXPECT_NE(message(f.map(), smallSettings(), 0).find("--threads 0"), std::string::npos);
-    EXPECT_NE(message(f.map(), smallSettings(), vs::minmax::kMaxCpuThreads + 1).find("--threads"),
+    // Field-worded: the CLI turns "threads" into its --threads flag.
+    EXPECT_NE(message(f.map(), smallSettings(), 0).find("threads = 0"), std::string::npos);
+    EXPECT_NE(message(f.map(), smallSettings(), vs::minmax::kMaxCpuThreads + 1).find("threads = "),
               std::string::npos);
     MinmaxSettings bad = smallSettings();
     bad.slices = 5000;
-    EXPECT_NE(message(f.map(), bad, 2).find("--slices"), std::string::npos);
+    EXPECT_NE(message(f.map(), bad, 2).find("minmax.slices"), std::string::npos);
     vs::minmax::ShadowMapView truncated = f.map();
     truncated.texels = truncated.texels.subspan(1);
     EXPECT_NE(message(truncated, smallSettings(), 2).find("texels"), std::string::npos);

@@ -152,7 +152,7 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->capture_default_str()
         ->group(mm);
     command
-        .add_option("--threads", o.settings.threads,
+        .add_option(flagFor("--threads", "threads"), o.settings.threads,
                     "CPU threads of --method incremental (slices are shared among them; the "
                     "image does not depend on the count), 1..256")
         ->capture_default_str()
