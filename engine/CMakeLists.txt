@@ -13,6 +13,10 @@ set(app_sources ${library_sources})
 list(FILTER library_sources EXCLUDE REGEX "${app_only_regex}")
 list(FILTER app_sources INCLUDE REGEX "${app_only_regex}")
 
+# CMAKE_INSTALL_INCLUDEDIR must be set before the INSTALL_INTERFACE below reads it: unset, the
+# installed target carried no include folder at all and a host found no volshadow/ header.
+include(GNUInstallDirs)
+
 configure_file(include/volshadow/version.hpp.in
   "${PROJECT_BINARY_DIR}/include/volshadow/version.hpp" @ONLY)
 
