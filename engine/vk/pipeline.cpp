@@ -10,8 +10,9 @@
 
 namespace vs::vk {
 
-DescriptorWrites& DescriptorWrites::sampled(uint32_t binding, VkImageView view, VkSampler sampler) {
-    images_.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+DescriptorWrites& DescriptorWrites::sampled(uint32_t binding, VkImageView view, VkSampler sampler,
+                                            VkImageLayout layout) {
+    images_.push_back({sampler, view, layout});
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstBinding = binding;
     write.descriptorCount = 1;

@@ -56,7 +56,10 @@ struct ComputePipelineDesc {
 /// Collects the descriptor writes of one draw or dispatch.
 class DescriptorWrites {
 public:
-    DescriptorWrites& sampled(uint32_t binding, VkImageView view, VkSampler sampler);
+    /// `layout`: the one the image is in when the draw reads it (a host's depth buffer may be
+    /// handed over in DEPTH_READ_ONLY_OPTIMAL or GENERAL).
+    DescriptorWrites& sampled(uint32_t binding, VkImageView view, VkSampler sampler,
+                              VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     DescriptorWrites& storageImage(uint32_t binding, VkImageView view);
     DescriptorWrites& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
                                     VkDeviceSize range);

@@ -27,7 +27,7 @@ fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& res
             b.create("surface-distance",
                      {.width = width, .height = height, .format = VK_FORMAT_R32_SFLOAT}),
             0);
-        return [&resources, hostDepth, params](fg::PassContext& ctx) {
+        return [&resources, hostDepth, params, layout = hostUse.layout](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline = resources.pipelines.graphics(
                 {.fragmentShader = "host/host_depth.frag",
                  .colorFormats = {VK_FORMAT_R32_SFLOAT},
@@ -36,7 +36,7 @@ fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& res
                  .pushConstantBytes = sizeof(HostDepthParams)});
             vk::DescriptorWrites writes;
             writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-            writes.sampled(1, ctx.image(hostDepth).view, resources.nearest);
+            writes.sampled(1, ctx.image(hostDepth).view, resources.nearest, layout);
             VkCommandBuffer cmd = ctx.commandBuffer();
             pipeline.bind(cmd);
             pipeline.push(cmd, writes);
@@ -70,7 +70,8 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                         glm::vec4(glm::vec3(f.m), 0.0f), glm::vec4(0.0f)};
             }
             const uint32_t hostLayers = layered ? 6 : 1;
-            return [&resources, hostShadow, axes, hostLayers, uniforms](fg::PassContext& ctx) {
+            return [&resources, hostShadow, axes, hostLayers, uniforms,
+                    layout = hostUse.layout](fg::PassContext& ctx) {
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
                     {.fragmentShader = "host/host_shadow.frag",
                      .colorFormats = {VK_FORMAT_R32_SFLOAT},
@@ -87,7 +88,7 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                     writes.uniformBuffer(0, resources.frameUniforms, 0,
                                          resources.frameUniformBytes);
                     writes.sampled(1, ctx.image(hostShadow).subresourceView(0, layer),
-                                   resources.nearest);
+                                   resources.nearest, layout);
                     writes.uniformBuffer(kHostShadowBinding, uniforms, 0, sizeof(HostShadowParams));
                     pipeline.push(cmd, writes);
                     HostFaceParams params = axes;
