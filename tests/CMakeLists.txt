@@ -92,6 +92,15 @@ add_test(NAME cli.volshadow
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
 
+# The example host engine (examples/host_engine) built against volshadow installed to a
+# temporary prefix, run with validation, its images compared with `volshadow render`'s.
+add_test(NAME example.host_engine
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/example/host_engine_test.sh" "${PROJECT_BINARY_DIR}"
+          "${PROJECT_SOURCE_DIR}" $<TARGET_FILE:volshadow>
+          "${CMAKE_CURRENT_BINARY_DIR}/host-engine-work" "${CMAKE_CXX_COMPILER}")
+set_tests_properties(example.host_engine PROPERTIES
+  LABELS example ENVIRONMENT "${gpu_env}" TIMEOUT 600)
+
 # Formatting is checked, not hoped for.
 add_test(NAME lint.clang_format
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
