@@ -11,6 +11,8 @@ endif()
 
 option(VOLSHADOW_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(VOLSHADOW_CLANG_TIDY "Run clang-tidy on every C++ file while building" OFF)
+set(VOLSHADOW_SANITIZE "" CACHE STRING
+  "Sanitizers for every target, as -fsanitize= takes them (e.g. address,undefined); empty: none")
 
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(fmt REQUIRED)
@@ -39,6 +41,14 @@ target_compile_options(volshadow_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 if(VOLSHADOW_WERROR)
   target_compile_options(volshadow_warnings INTERFACE -Werror)
+endif()
+# The sanitizers apply to every target (engine, tools, tests), compiled and linked alike. An
+# error stops the program (no recovery), so undefined behaviour fails a test as a crash would;
+# frame pointers keep the reports' stacks whole. tests/sanitizer/ holds the run-time options.
+if(VOLSHADOW_SANITIZE)
+  add_compile_options(-fsanitize=${VOLSHADOW_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${VOLSHADOW_SANITIZE})
 endif()
 if(VOLSHADOW_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)

@@ -8,11 +8,20 @@ volshadow_add_shader_library(volshadow_test_shaders
   ROOT "${CMAKE_CURRENT_SOURCE_DIR}/shaders" REGISTRY testShaders SOURCES ${test_shader_sources})
 
 set(test_support_dir "${CMAKE_CURRENT_SOURCE_DIR}")
-# Helpers shared by the unit and GPU tests (scenes built in code, comparisons).
+# With -DVOLSHADOW_SANITIZE, every test runs with the sanitizers' run-time options: stack
+# traces for undefined behaviour, and the suppressions of leaks inside the Vulkan loader,
+# lavapipe and the validation layer, which are not built with the sanitizers (sanitizer/).
+set(sanitizer_env "")
+if(VOLSHADOW_SANITIZE)
+  set(sanitizer_env
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1")
+endif()
+# Helpers shared by the unit and GPU tests (scenes built in code, which form a pass ran in).
 file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
 add_library(volshadow_test_support STATIC ${support_sources})
 target_include_directories(volshadow_test_support PUBLIC "${test_support_dir}")
-target_link_libraries(volshadow_test_support PUBLIC volshadow_engine PRIVATE volshadow_warnings)
+target_link_libraries(volshadow_test_support PUBLIC volshadow_engine GTest::gtest PRIVATE volshadow_warnings)
 
 # CPU-only tests: no Vulkan device is created.
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
@@ -23,7 +32,7 @@ target_link_libraries(volshadow_unit_tests PRIVATE
 target_include_directories(volshadow_unit_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_unit_tests PRIVATE
   VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(volshadow_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(volshadow_unit_tests TEST_LIST volshadow_unit_cases DISCOVERY_TIMEOUT 60)
 
 # GPU tests: lavapipe, validation layer with synchronization validation, every message fatal.
 set(lavapipe_icd "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
@@ -31,18 +40,23 @@ set(gpu_env
   "VK_DRIVER_FILES=${lavapipe_icd}"
   "VK_ICD_FILENAMES=${lavapipe_icd}"
   "VOLSHADOW_VALIDATE=1"
-  "LVP_POISON_MEMORY=1")
+  "LVP_POISON_MEMORY=1"
+  ${sanitizer_env})
 # gtest_discover_tests (CMake 3.25) hands PROPERTIES on as one flat list, so a list value
 # ("gpu;image", the environment) falls apart into stray properties: `ctest -L image` found no
 # test, and the environment stopped after its first entry. Each discovery instead names its
 # tests in a TEST_LIST variable, and a script that ctest runs after the discovered tests
 # (appended to TEST_INCLUDE_FILES at the end of this file) sets their properties.
-set(gpu_test_properties "${CMAKE_CURRENT_BINARY_DIR}/volshadow_gpu_test_properties.cmake")
-file(WRITE "${gpu_test_properties}" "")
-function(volshadow_gpu_test_properties list labels timeout)
-  file(APPEND "${gpu_test_properties}" "if(${list})\n  set_tests_properties(\${${list}} "
-    "PROPERTIES LABELS \"${labels}\" ENVIRONMENT \"${gpu_env}\" TIMEOUT ${timeout})\nendif()\n")
+set(discovered_test_properties "${CMAKE_CURRENT_BINARY_DIR}/volshadow_discovered_test_properties.cmake")
+file(WRITE "${discovered_test_properties}" "")
+function(volshadow_discovered_test_properties list labels timeout environment)
+  file(APPEND "${discovered_test_properties}" "if(${list})\n  set_tests_properties(\${${list}} "
+    "PROPERTIES LABELS \"${labels}\" ENVIRONMENT \"${environment}\" TIMEOUT ${timeout})\nendif()\n")
 endfunction()
+function(volshadow_gpu_test_properties list labels timeout)
+  volshadow_discovered_test_properties(${list} "${labels}" ${timeout} "${gpu_env}")
+endfunction()
+volshadow_discovered_test_properties(volshadow_unit_cases unit 1500 "${sanitizer_env}")
 file(GLOB gpu_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp")
 list(FILTER gpu_sources EXCLUDE REGEX "gpu_main\\.cpp$")
 add_executable(volshadow_gpu_tests ${gpu_sources} "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
@@ -68,21 +82,27 @@ gtest_discover_tests(volshadow_image_tests TEST_LIST volshadow_image_cases DISCO
 volshadow_gpu_test_properties(volshadow_image_cases "gpu;image" 600)
 
 # The harness itself must fail a run that produced a validation message: this binary makes
-# one on purpose and its ctest is expected to fail.
+# them on purpose, and each of its ctests passes only when the run failed by exit code with the
+# named failure in its output (canary/expect_failure.cmake).
 add_executable(volshadow_validation_canary
   "${CMAKE_CURRENT_SOURCE_DIR}/canary/deliberate_error_test.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/gpu/provoke.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_main.cpp")
 target_link_libraries(volshadow_validation_canary PRIVATE
   volshadow_engine volshadow_test_support GTest::gtest volshadow_warnings)
-add_test(NAME gpu.validation_message_fails_the_run COMMAND volshadow_validation_canary)
-# Passes only when the fixture reported the hazard as a failure of that very test (a crash or
-# a missing device would fail differently and not match).
-set_tests_properties(gpu.validation_message_fails_the_run PROPERTIES
-  PASS_REGULAR_EXPRESSION
-    "validation message: \\[SYNC-HAZARD-WRITE-AFTER-WRITE\\].*\\[  FAILED  \\] DeliberateError\\.SyncHazardFailsTheTest"
-  LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
-
-
+function(volshadow_canary_test name filter pattern)
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}"
+            "-DCOMMAND=$<TARGET_FILE:volshadow_validation_canary>;--gtest_filter=${filter}"
+            "-DPATTERN=${pattern}" -P "${CMAKE_CURRENT_SOURCE_DIR}/canary/expect_failure.cmake")
+  set_tests_properties(${name} PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 120)
+endfunction()
+# The fixture reports the hazard as a failure of that very test.
+volshadow_canary_test(gpu.validation_message_fails_the_run DeliberateError.SyncHazardFailsTheTest
+  "validation message: \\[SYNC-HAZARD-WRITE-AFTER-WRITE\\].*\\[  FAILED  \\] DeliberateError\\.SyncHazardFailsTheTest")
+# The test passes; the sampler it never destroyed is reported when the device is destroyed.
+volshadow_canary_test(gpu.validation_message_at_teardown_fails_the_run
+  DeliberateError.LeakFailsTheRunAtTeardown
+  "\\[  PASSED  \\] 1 test.*validation message at teardown: \\[VUID-vkDestroyDevice-device-00378\\].*VkSampler")
 
 add_subdirectory(fuzz)
 
@@ -100,6 +120,12 @@ set_tests_properties(lint.clang_format PROPERTIES LABELS unit)
 add_test(NAME lint.layers
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_layers.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(lint.layers PROPERTIES LABELS unit)
+# The names ctest prints for parameterised tests show parameters by name, not bytes.
+add_test(NAME lint.readable_test_names
+  COMMAND "${CMAKE_COMMAND}"
+          "-DBINARIES=$<TARGET_FILE:volshadow_unit_tests>;$<TARGET_FILE:volshadow_gpu_tests>;$<TARGET_FILE:volshadow_image_tests>;$<TARGET_FILE:volshadow_stability_tests>;$<TARGET_FILE:volshadow_validation_canary>"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/lint/readable_test_names.cmake")
+set_tests_properties(lint.readable_test_names PROPERTIES LABELS unit ENVIRONMENT "${sanitizer_env}")
 
 # Stability suite (issue 5): the hard cases of algorithm.md section 11 on lavapipe with the
 # same validated fixture. Label `stability`: the table of cases; `stability-heavy`: the
@@ -120,5 +146,5 @@ gtest_discover_tests(volshadow_stability_tests
   TEST_FILTER "Sweep*" TEST_LIST volshadow_stability_sweeps DISCOVERY_TIMEOUT 60)
 volshadow_gpu_test_properties(volshadow_stability_sweeps "gpu;stability-heavy" 900)
 
-# After every gtest_discover_tests: the properties of the discovered GPU tests.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${gpu_test_properties}")
+# After every gtest_discover_tests: the properties of the discovered tests.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${discovered_test_properties}")

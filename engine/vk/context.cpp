@@ -74,6 +74,9 @@ bool layerAvailable(const char* name) {
 
 Context::Context(const ContextOptions& options) {
     validate_ = options.validate || envFlag("VOLSHADOW_VALIDATE");
+    if (options.log != nullptr) {
+        log_ = options.log;
+    }
     std::string wanted = options.device;
     if (wanted.empty()) {
         if (const char* env = std::getenv("VOLSHADOW_DEVICE")) {
@@ -160,7 +163,7 @@ void Context::createInstance() {
                                 VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                 VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     messengerInfo.pfnUserCallback = onDebugMessage;
-    messengerInfo.pUserData = &log_;
+    messengerInfo.pUserData = log_;
 
     const std::array<VkValidationFeatureEnableEXT, 1> enabled{
         VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};

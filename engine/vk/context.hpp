@@ -19,11 +19,6 @@
 
 namespace vs::vk {
 
-struct ContextOptions {
-    bool validate = false;  ///< also turned on by the environment variable VOLSHADOW_VALIDATE=1
-    std::string device;     ///< "" = lavapipe if present, else the first device; or index/name
-};
-
 /// Validation messages seen so far (thread-safe: the layer may call from any thread).
 class ValidationLog {
 public:
@@ -36,6 +31,15 @@ public:
 private:
     mutable std::mutex mutex_;
     std::vector<std::string> messages_;
+};
+
+struct ContextOptions {
+    bool validate = false;  ///< also turned on by the environment variable VOLSHADOW_VALIDATE=1
+    std::string device;     ///< "" = lavapipe if present, else the first device; or index/name
+    /// Where validation messages go, when set; else into the context's own log. A log that
+    /// outlives the context also holds what the layer reports while the context is destroyed
+    /// (objects never destroyed), which the context's own log cannot be read for.
+    ValidationLog* log = nullptr;
 };
 
 /// A host engine's Vulkan objects. The host keeps owning them; `enabled` is what it enabled at
@@ -73,8 +77,8 @@ public:
     bool hostOwned() const { return hostOwned_; }
     /// Host allocation callbacks for every object created on this device (null: the driver's).
     const VkAllocationCallbacks* allocator() const { return allocator_; }
-    const ValidationLog& validationLog() const { return log_; }
-    ValidationLog& validationLog() { return log_; }
+    const ValidationLog& validationLog() const { return *log_; }
+    ValidationLog& validationLog() { return *log_; }
 
     /// A memory type with `required` properties among `typeBits`; throws if none.
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -96,7 +100,8 @@ private:
     bool validate_ = false;
     bool hostOwned_ = false;
     const VkAllocationCallbacks* allocator_ = nullptr;
-    ValidationLog log_;
+    ValidationLog ownLog_;
+    ValidationLog* log_ = &ownLog_;  ///< ContextOptions::log or ownLog_
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;

@@ -1,6 +1,8 @@
-// A GPU test that makes a synchronization hazard on purpose. ctest runs it as
-// gpu.validation_message_fails_the_run with WILL_FAIL: the shared fixture must turn the
-// message into a failed test and a non-zero exit, or the harness could not be trusted.
+// GPU tests that make validation errors on purpose. ctest runs each alone through
+// canary/expect_failure.cmake, which passes only when the output names the failure and the
+// binary exits non-zero: the shared harness (gpu/gpu_main.cpp) must turn a message during a
+// test, and one while the context is destroyed after the last test, into a failed run, or no
+// green GPU run could be trusted.
 
 #include "gpu/gpu_fixture.hpp"
 #include "gpu/provoke.hpp"
@@ -12,6 +14,11 @@ class DeliberateError : public GpuTest {};
 
 TEST_F(DeliberateError, SyncHazardFailsTheTest) {
     provokeSyncHazard(context());
+}
+
+// The test itself sees no message; the layer reports the sampler when the device goes.
+TEST_F(DeliberateError, LeakFailsTheRunAtTeardown) {
+    provokeLeakAtTeardown(context());
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 # shared library and is not instrumented):
 #   volshadow_gltf_fuzz -max_total_time=20 NEW_INPUTS_DIR tests/fuzz/corpus
 # In every build, the unit test scene.gltf_fuzz_corpus runs the corpus through the same entry
-# point without libFuzzer.
+# point without libFuzzer and checks each file's outcome (corpus_runner.cpp); in the sanitizer
+# build (-DVOLSHADOW_SANITIZE) the loader runs under AddressSanitizer and UBSan there too.
 set(fuzz_corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
 add_executable(volshadow_gltf_corpus_runner gltf_loader_fuzz.cpp corpus_runner.cpp)
@@ -11,7 +12,8 @@ target_link_libraries(volshadow_gltf_corpus_runner PRIVATE volshadow_engine vols
 target_compile_definitions(volshadow_gltf_corpus_runner PRIVATE
   VOLSHADOW_FUZZ_BASE_DIR="${fuzz_corpus}")
 add_test(NAME scene.gltf_fuzz_corpus COMMAND volshadow_gltf_corpus_runner "${fuzz_corpus}")
-set_tests_properties(scene.gltf_fuzz_corpus PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(scene.gltf_fuzz_corpus PROPERTIES LABELS unit TIMEOUT 120
+  ENVIRONMENT "${sanitizer_env}")
 
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Only the loader's sources: the rest of the engine (Vulkan, passes) plays no part.

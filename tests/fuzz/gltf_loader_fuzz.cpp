@@ -9,6 +9,7 @@
 #include <span>
 
 #include "core/error.hpp"
+#include "fuzz_entry.hpp"
 #include "scene/gltf_loader.hpp"
 
 #ifndef VOLSHADOW_FUZZ_BASE_DIR
@@ -35,7 +36,9 @@ vs::scene::LoadLimits fuzzLimits() {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+namespace vs::fuzz {
+
+bool loadOrRefuse(const uint8_t* data, size_t size, std::string* refusal) {
     static const vs::scene::LoadLimits limits = fuzzLimits();
     try {
         const vs::scene::Scene scene = vs::scene::loadSceneFromMemory(
@@ -43,11 +46,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (scene.source != kInputName) {
             std::abort();
         }
+        return true;
     } catch (const vs::Error& e) {
         // Every refusal must name the file it refuses.
         if (std::strncmp(e.what(), kInputName, std::strlen(kInputName)) != 0) {
             std::abort();
         }
+        if (refusal != nullptr) {
+            *refusal = e.what();
+        }
+        return false;
     }
+}
+
+}  // namespace vs::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    (void)vs::fuzz::loadOrRefuse(data, size);
     return 0;
 }

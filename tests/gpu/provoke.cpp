@@ -2,6 +2,7 @@
 
 #include "gpu/provoke.hpp"
 
+#include "vk/check.hpp"
 #include "vk/image.hpp"
 
 namespace vs::test {
@@ -28,6 +29,12 @@ void provokeSyncHazard(vk::Context& context) {
         vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_GENERAL, &color, 1, &range);
         vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_GENERAL, &color, 1, &range);
     });
+}
+
+void provokeLeakAtTeardown(vk::Context& context) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
 }
 
 }  // namespace vs::test

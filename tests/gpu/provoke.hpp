@@ -9,4 +9,8 @@ namespace vs::test {
 /// only synchronization validation reports (lavapipe runs in order and gets it "right").
 void provokeSyncHazard(vk::Context& context);
 
+/// A sampler that is never destroyed: the layer reports it only when the device is destroyed,
+/// after every test has finished.
+void provokeLeakAtTeardown(vk::Context& context);
+
 }  // namespace vs::test

@@ -8,7 +8,9 @@
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "image/tonemap.hpp"
+#include "reference/camera_rays.hpp"
 #include "render/renderer.hpp"
+#include "support/pass_forms.hpp"
 #include "support/test_scenes.hpp"
 
 namespace vs::test {
@@ -40,11 +42,13 @@ TEST_F(Render, FragmentAndComputeRayMarchAgree) {
         render::Renderer renderer(context(), s);
         render::RenderSettings settings =
             smallSettings(render::Method::Raymarch, render::Aov::Scatter, 128);
-        const FloatImage fragment = renderer.render(settings).image;
+        const render::FrameResult fragment = renderer.render(settings);
         settings.path = fg::PassForm::Compute;
-        const FloatImage compute = renderer.render(settings).image;
+        const render::FrameResult compute = renderer.render(settings);
+        EXPECT_TRUE(ranInForm(fragment, "raymarch", fg::PassForm::Fragment));
+        EXPECT_TRUE(ranInForm(compute, "raymarch", fg::PassForm::Compute));
         // The same shader function in both forms: only the JIT's float contraction differs.
-        EXPECT_LT(relativeL1(compute, fragment), 1e-5) << scene::toString(type);
+        EXPECT_LT(relativeL1(compute.image, fragment.image), 1e-5) << scene::toString(type);
     }
 }
 
@@ -90,25 +94,54 @@ TEST_F(Render, RayMarchConvergesLinearlyThroughShadows) {
     expectConvergence(occluderScene(scene::LightType::Spot), 1.6, 4.5);
 }
 
+// The composite's identity, final = surface x transmittance + scatter, per sample, against a
+// surface radiance that no composite made: the same scene without a medium gives the surface
+// lit without extinction (S0), the camera pass attenuates the point light's light on its way by
+// exp(-sigma_t |x - x_L|), and the surface point x is where the transmittance AOV says the ray
+// ends (T = exp(-sigma_t len)).
 TEST_F(Render, FinalIsSurfaceTimesTransmittancePlusScatter) {
     const scene::Scene s = occluderScene(scene::LightType::Point);
+    scene::Scene dry = s;
+    dry.medium.reset();
     render::Renderer renderer(context(), s);
-    const FloatImage finalImage =
-        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Final, 64)).image;
-    const FloatImage scatter =
-        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Scatter, 64)).image;
-    const FloatImage transmittance =
-        renderer.render(smallSettings(render::Method::Raymarch, render::Aov::Transmittance, 64))
-            .image;
-    ASSERT_EQ(countNonFinite(finalImage), 0u);
+    render::Renderer dryRenderer(context(), dry);
+    const auto aov = [](render::Renderer& r, render::Aov which) {
+        FloatImage image = r.render(smallSettings(render::Method::Raymarch, which, 64)).image;
+        EXPECT_EQ(countNonFinite(image), 0u) << render::toString(which);
+        return image;
+    };
+    const FloatImage finalImage = aov(renderer, render::Aov::Final);
+    const FloatImage scatter = aov(renderer, render::Aov::Scatter);
+    const FloatImage transmittance = aov(renderer, render::Aov::Transmittance);
+    const FloatImage unattenuatedSurface = aov(dryRenderer, render::Aov::Final);
+    const glm::dvec3 sigmaT = s.medium->sigmaS + s.medium->sigmaA;
     size_t surfacePixels = 0;
-    for (size_t i = 0; i < finalImage.data.size(); ++i) {
-        EXPECT_GE(finalImage.data[i], scatter.data[i] - 1e-6f);
-        EXPECT_GT(transmittance.data[i], 0.0f);
-        EXPECT_LE(transmittance.data[i], 1.0f);
-        surfacePixels += finalImage.data[i] > scatter.data[i] + 1e-4f ? 1 : 0;
+    double worst = 0.0;
+    for (uint32_t y = 0; y < finalImage.height; ++y) {
+        for (uint32_t x = 0; x < finalImage.width; ++x) {
+            const glm::dvec3 v =
+                reference::cameraRayDirection(s.camera, finalImage.width, finalImage.height, x, y);
+            surfacePixels += unattenuatedSurface.at(x, y, 0) > 0.0f ? 1 : 0;
+            for (uint32_t c = 0; c < 3; ++c) {
+                const double t = transmittance.at(x, y, c);
+                ASSERT_GT(t, 0.0);
+                ASSERT_LE(t, 1.0);
+                const glm::dvec3 surfacePoint = s.camera.position - v * (std::log(t) / sigmaT[c]);
+                const double lightDistance = glm::length(surfacePoint - s.light.position);
+                const double surface =
+                    unattenuatedSurface.at(x, y, c) * std::exp(-sigmaT[c] * lightDistance);
+                const double expected = surface * t + scatter.at(x, y, c);
+                worst = std::max(worst, std::abs(finalImage.at(x, y, c) - expected) / expected);
+            }
+        }
     }
-    EXPECT_GT(surfacePixels, 10u) << "the lit occluder should show in the final image";
+    std::cout << "final against surface x transmittance + scatter: worst relative " << worst
+              << " over " << surfacePixels << " surface pixels\n";
+    EXPECT_GT(surfacePixels, 50u) << "the lit plate (86 of the 1728 pixels) should show";
+    // Measured 2.4e-7: the float rounding of the shaders' exp and products and of the test's
+    // log; a term missing from the identity changes final by the transmittance's 1 - T (about
+    // a half here) or the scatter's share of it.
+    EXPECT_LT(worst, 2e-6);
 }
 
 TEST_F(Render, GpuToneMapGivesTheCpuCodes) {

@@ -13,6 +13,13 @@
 #include "support/test_scenes.hpp"
 #include "vk/pipeline_library.hpp"
 
+namespace vs::scene {
+// gtest prints the parameter by its name, found next to the type.
+void PrintTo(LightType type, std::ostream* os) {
+    *os << toString(type);
+}
+}  // namespace vs::scene
+
 namespace vs::test {
 namespace {
 

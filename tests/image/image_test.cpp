@@ -1,15 +1,22 @@
 // Image tests: every shipped scene rendered on lavapipe and compared with a stored reference
 // image (tests/image/references/*.exr).
 //
-// Metric: relative L1 = sum |a - r| / sum |r| over all channels of the AOV, and any NaN or
-// Inf in the new image fails the test. A failing case writes the new image and |a - r| into
-// build/tests/image-output/ (EXR and PNG) so a developer can look at them.
+// Metrics: relative L1 = sum |a - r| / sum |r| over all channels of the AOV, and the worst
+// 16x16 tile's share of it (tileError below), so that a local regression is not diluted by the
+// rest of the image; any NaN or Inf in the new image fails the test. Cases of a GPU method
+// also check that the graph ran the form (fragment or compute) the case names. A failing case
+// writes the new image and |a - r| into build/tests/image-output/ (EXR and PNG) so a developer can
+// look at them.
 //
 // Re-bless after an intended change:  VOLSHADOW_BLESS=1 ctest --test-dir build -L image
 // (then look at the new references before committing them).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -18,6 +25,7 @@
 #include "image/image_io.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
+#include "support/pass_forms.hpp"
 
 namespace vs::test {
 namespace {
@@ -35,10 +43,40 @@ struct ImageCase {
     double bound;
 };
 
+// A tile's error: sum over the tile of |a - r|, over the sum of |r| of a mean tile (the
+// image's sum over the number of tiles). The image's relative L1 is the mean of it over the
+// tiles; a tile of black reference pixels is judged against the same mean, not against 0.
+constexpr uint32_t kTile = 16;
+constexpr double kTileBound = 1.0;  // TILE_BOUND
+
+double worstTileError(const FloatImage& a, const FloatImage& r) {
+    const uint32_t tilesX = (a.width + kTile - 1) / kTile;
+    const uint32_t tilesY = (a.height + kTile - 1) / kTile;
+    std::vector<double> tileDiff(size_t{tilesX} * tilesY, 0.0);
+    double total = 0.0;
+    for (uint32_t y = 0; y < a.height; ++y) {
+        for (uint32_t x = 0; x < a.width; ++x) {
+            for (uint32_t c = 0; c < a.channelCount(); ++c) {
+                tileDiff[size_t{y / kTile} * tilesX + x / kTile] +=
+                    std::abs(double(a.at(x, y, c)) - double(r.at(x, y, c)));
+                total += std::abs(double(r.at(x, y, c)));
+            }
+        }
+    }
+    const double meanTile = total / double(tileDiff.size());
+    const double worst = *std::max_element(tileDiff.begin(), tileDiff.end());
+    return meanTile > 0.0 ? worst / meanTile : (worst > 0.0 ? HUGE_VAL : 0.0);
+}
+
 std::string caseName(const ImageCase& c) {
     return fmt::format("{}_{}_{}_{}", std::filesystem::path(c.scene).stem().string(),
                        render::toString(c.method), render::toString(c.aov),
                        c.path == fg::PassForm::Compute ? "compute" : "fragment");
+}
+
+// gtest prints a case by its name, not its bytes.
+void PrintTo(const ImageCase& c, std::ostream* os) {
+    *os << caseName(c);
 }
 
 constexpr double kGpuBound = 2e-3;
@@ -126,8 +164,14 @@ TEST_P(ImageTest, MatchesStoredReference) {
     settings.steps = 256;
     settings.shadowSize = 512;
     render::Renderer renderer(context(), scene);
-    const FloatImage image = renderer.render(settings).image;
+    const render::FrameResult frame = renderer.render(settings);
+    const FloatImage& image = frame.image;
     ASSERT_EQ(countNonFinite(image), 0u) << "NaN or Inf in the rendered image";
+    if (c.method == render::Method::Raymarch) {
+        EXPECT_TRUE(ranInForm(frame, "raymarch", c.path));
+    } else if (c.method == render::Method::Minmax) {
+        EXPECT_TRUE(ranInForm(frame, "minmax scatter", c.path));
+    }
 
     const std::string name = caseName(c);
     const std::filesystem::path reference = root / "image" / "references" / (name + ".exr");
@@ -140,16 +184,20 @@ TEST_P(ImageTest, MatchesStoredReference) {
         << reference << " is missing: run VOLSHADOW_BLESS=1 ctest -L image and look at it";
     const FloatImage expected = readImage(reference);
     const ImageDiff diff = compareImages(image, expected);
-    if (!(diff.relativeL1 <= c.bound)) {
+    const double tileError = worstTileError(image, expected);
+    std::cout << name << ": relative L1 " << diff.relativeL1 << ", worst tile " << tileError
+              << ", max |a-r| " << diff.maxAbs << "\n";
+    if (!(diff.relativeL1 <= c.bound) || !(tileError <= kTileBound)) {
         const std::filesystem::path out =
             std::filesystem::path(VOLSHADOW_BINARY_DIR) / "image-output";
         std::filesystem::create_directories(out);
         writeImage(out / (name + ".exr"), image);
         writeImage(out / (name + ".png"), image);
         writeImage(out / (name + "_diff.exr"), diffImage(image, expected));
-        ADD_FAILURE() << name << ": relative L1 " << diff.relativeL1 << " > bound " << c.bound
-                      << " (max |a-r| " << diff.maxAbs << " at " << diff.worstX << ","
-                      << diff.worstY << "); new image and diff in " << out;
+        ADD_FAILURE() << name << ": relative L1 " << diff.relativeL1 << " (bound " << c.bound
+                      << "), worst 16x16 tile " << tileError << " (bound " << kTileBound
+                      << "), max |a-r| " << diff.maxAbs << " at " << diff.worstX << ","
+                      << diff.worstY << "; new image and diff in " << out;
     }
 }
 

@@ -5,7 +5,13 @@
 //   - no NaN or Inf in any AOV (final, scatter, transmittance) of any method, and the
 //     transmittance in [0, 1];
 //   - the scatter AOV within the case's relative-L1 bound of the CPU reference on the same
-//     shadow map (a black reference: every method exactly black);
+//     shadow map (a black reference: every method exactly black); each case's bound is its own
+//     measured error with the headroom of boundFromMeasured(), not a method-wide one;
+//   - the ray march's rows ran in the form they are named after (fragment, compute);
+//   - scale cases: the scaled scene's image, the radiance scale undone, equals the unscaled
+//     scene's image of the same method to 3 digits;
+//   - cases about a small feature (a one-texel occluder): without the feature, every method's
+//     image is outside the case's bound, so the bound can see it;
 //   - min-max bound hits as the case expects, and none unreported: lifting --max-iterations to
 //     65536 changes no pixel that the report calls traversed or marched, and hits nothing;
 //   - a bound looser than the defaults has a reason, and, where the case names one, a remedy
@@ -18,6 +24,9 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +38,8 @@
 #include "render/renderer.hpp"
 #include "scene/scene_validation.hpp"
 #include "stability/stability_support.hpp"
+#include "support/measured_bound.hpp"
+#include "support/pass_forms.hpp"
 #include "support/test_scenes.hpp"
 
 namespace vs::test::stability {
@@ -43,20 +54,22 @@ struct Size {
     double aspect() const { return double(width) / double(height); }
 };
 
-// Default bounds. Min-max at its defaults is within 2% of the same-map reference on every
-// shipped scene at 128x96 (tests/gpu/minmax_test.cpp); at 48x36 the pixels are coarser than
-// the shafts, and 3% holds every case without a stated reason. The ray march's 256 steps are
-// first order at shadow edges: 1.5-1.8% on the canopy (12 cm steps along 30 m rays across
-// 4 cm shadow-map texels), below 1% elsewhere.
+// The default bounds, which a case's bound may exceed only with a reason: min-max at its
+// defaults is within 2% of the same-map reference on every shipped scene at 128x96
+// (tests/gpu/minmax_test.cpp), and at 48x36, where the pixels are coarser than the shafts,
+// within 3%; the ray march's 256 steps are first order at shadow edges: up to 2% on the
+// canopy (12 cm steps along 30 m rays across 4 cm shadow-map texels). A remedy must bring a
+// looser case within these.
 constexpr double kMinmax = 0.03;
 constexpr double kRaymarch = 0.02;
+
+// Scale cases: the scaled and the unscaled scene's images of one method agree to 3 digits.
+constexpr double kScaleDigits = 1e-3;
 
 struct StabilityCase {
     const char* name;
     std::function<scene::Scene(const Size&)> make;
-    double minmaxBound = kMinmax;      ///< relative L1 of min-max's scatter against the reference
-    double raymarchBound = kRaymarch;  ///< the same for the ray march (both forms)
-    /// Why a bound is looser than the default (required then).
+    /// Why the case's bound is looser than the default (required then).
     const char* why = "";
     /// Settings that bring a loosened case within the default bounds (tested when given).
     Tune remedy = {};
@@ -64,14 +77,93 @@ struct StabilityCase {
     Tune tune = {};                  ///< settings of the case itself (map size, slices)
     bool boundHitsExpected = false;  ///< the default --max-iterations is reached
     /// Scale cases: the unscaled scene and k. The scaled scatter divided by radianceScale(k)
-    /// must be within the same bounds of the unscaled scene's reference.
+    /// must equal the unscaled scene's scatter of the same method to kScaleDigits.
     std::function<scene::Scene()> unscaled = {};
     double scale = 1.0;
     /// No reference to compare with (its integral diverges): only finiteness is checked.
     bool finiteOnly = false;
     /// The report must show at least this SVD residual (cases limited by the terms).
     double reportedResidual = 0.0;
+    /// The case's scene without the small feature it is about: each method's image of it must
+    /// differ from the case's reference by more than the case's bound.
+    std::function<scene::Scene(const Size&)> without = {};
 };
+
+/// A case's scatter error, relative L1 against the same-map CPU reference at the case's size,
+/// measured on lavapipe (docs/numerics.md, "The table of cases"; the ray march's fragment and
+/// compute forms alike). The bounds are boundFromMeasured() of these.
+struct MeasuredError {
+    double minmax;
+    double raymarch;
+};
+
+const std::map<std::string, MeasuredError>& measuredErrors() {
+    static const std::map<std::string, MeasuredError> table = {
+        {"epipole_centre_point", {0.0106, 0.00555}},
+        {"epipole_centre_spot", {0.0171, 0.0474}},
+        {"epipole_centre_directional", {0.00452, 0.00356}},
+        {"epipole_on_pixel_no_march_point", {0.00375, 0.00229}},
+        {"epipole_edge_pixel_point", {0.00521, 0.00289}},
+        {"epipole_edge_point", {0.00569, 0.00296}},
+        {"epipole_edge_directional", {0.00612, 0.00478}},
+        {"epipole_off_screen_spot", {0.00277, 0.00849}},
+        {"epipole_far_point", {0.0185, 0.00855}},
+        {"epipole_far_directional", {0.0141, 0.017}},
+        {"epipole_behind_point", {0.00621, 8.68e-05}},
+        {"epipole_behind_off_screen_point", {0.00557, 0.000108}},
+        {"epipole_behind_spot", {0.00888, 1.91e-05}},
+        {"epipole_behind_directional", {0.0199, 0.00283}},
+        {"epipole_infinity_directional", {0.0137, 0.0181}},
+        {"epipole_infinity_point", {0.00385, 1.62e-05}},
+        {"eye_near_point", {0.000461, 0.000461}},
+        {"eye_near_spot_inside", {0.000133, 0.000133}},
+        {"eye_near_spot_outside", {0.00181, 0.00181}},
+        {"flashlight_spot", {0.00153, 0.00107}},
+        {"eye_in_projector_cone", {0.00516, 0.0204}},
+        {"depth_0_point", {0, 0}},
+        {"depth_1e-6_point", {0.00805, 0.00448}},
+        {"depth_1_point", {0.00931, 0.00497}},
+        {"depth_20_point", {0.0149, 0.00713}},
+        {"depth_80_point", {0.0488, 0.00877}},
+        {"depth_1e-6_spot", {0.00275, 0.00833}},
+        {"depth_20_spot", {0.00502, 0.0121}},
+        {"depth_0_directional", {0, 0}},
+        {"depth_1e-6_directional", {0.0122, 0.0152}},
+        {"depth_80_directional", {0.055, 0.0618}},
+        {"sigma_s_0_point", {0, 0}},
+        {"g_-0.9_point", {0.0912, 0.000311}},
+        {"g_0_point", {0.00938, 0.00484}},
+        {"g_0.5_point", {0.0131, 0.00726}},
+        {"g_0.9_point", {0.0197, 0.00912}},
+        {"g_0.9_spot", {0.00351, 0.00994}},
+        {"g_0.9_directional", {0.0142, 0.0155}},
+        {"far_plane_spot", {0.00427, 0.00809}},
+        {"far_plane_unshadowed", {0.000364, 6.22e-06}},
+        {"near_zero_rays_point", {0.0113, 1.68e-07}},
+        {"near_zero_rays_spot", {0.0109, 1.68e-07}},
+        {"near_zero_rays_directional", {0.01, 1.78e-07}},
+        {"one_texel_occluder_point", {0.00128, 0.00335}},
+        {"one_texel_occluder_spot", {0.000547, 0.00289}},
+        {"dense_grate_spot", {0.00894, 0.0723}},
+        {"dense_grate_point", {0.0186, 0.0448}},
+        {"dense_grate_directional", {0.0115, 0.0155}},
+        {"rows_unlit_projector", {0.0142, 0.071}},
+        {"size_1x1_point", {0.0103, 0.00495}},
+        {"size_3x7_point", {0.00809, 0.00579}},
+        {"size_1000x10_point", {0.00805, 0.101}},
+        {"size_3x7_spot", {0.00486, 0.0188}},
+        {"size_1x1_directional", {0.0325, 0.0456}},
+        {"npot_map_777_slices_333_point", {0.0155, 0.00554}},
+        {"npot_map_333_slices_777_spot", {0.0185, 0.0711}},
+        {"npot_map_777_slices_333_directional", {0.0211, 0.0166}},
+        {"scale_1e-3_point", {0.00938, 0.00484}},
+        {"scale_1e4_point", {0.00938, 0.00484}},
+        {"scale_1e4_spot", {0.0142, 0.071}},
+        {"scale_1e-3_directional", {0.014, 0.017}},
+        {"scale_1e4_directional", {0.014, 0.017}},
+    };
+    return table;
+}
 
 scene::Scene windowRoom() {
     return shipped("window_room.gltf");
@@ -131,11 +223,41 @@ scene::Scene closeUp(LightType type) {
     return s;
 }
 
-// An occluder one shadow-map texel wide (1024 map): the spot map spans 2 * 3 tan(0.6) at the
-// plate, a cube face 2 * 3.
+// Occluders one shadow-map texel wide (1024 map): a lattice of 32 x 32 plates, 4 texels apart,
+// each covering exactly one texel, seen from below across their shadows (the dense grates'
+// camera). The spot map spans 2 * 3 tan(0.6) at the plates, a cube face 2 * 3, and the map's
+// axis passes through a texel corner, so the plates lie on texel corners and each holds one
+// texel centre (a plate centred on the axis would cover a quarter of four texels, the centre
+// of none, and rasterise to nothing). One such plate alone shadows too little of the medium
+// to change the image at the methods' accuracy; the lattice's shadows are 1/16 of the volume
+// under it.
 scene::Scene oneTexel(LightType type) {
     const double span = type == LightType::Spot ? 6.0 * std::tan(0.6) : 6.0;
-    return occluderScene(type, span / 1024.0);
+    const auto texel = static_cast<float>(span / 1024.0);
+    scene::Scene s = denseGrateScene(type, 1, texel);
+    s.vertices.clear();
+    s.indices.clear();
+    for (int i = -16; i < 16; ++i) {
+        for (int j = -16; j < 16; ++j) {
+            const float x = 4.0f * float(i) * texel, y = 4.0f * float(j) * texel;
+            addQuadFacingZ(s, {x, y, 0}, {x + texel, y, 0}, {x + texel, y + texel, 0},
+                           {x, y + texel, 0});
+        }
+    }
+    s.draws = {{0, static_cast<uint32_t>(s.indices.size()), 0}};
+    updateBounds(s);
+    scene::validateScene(s);
+    return s;
+}
+
+// The scene with its geometry removed: every ray sees the light.
+scene::Scene withoutGeometry(scene::Scene s) {
+    s.vertices.clear();
+    s.indices.clear();
+    s.draws.clear();
+    updateBounds(s);
+    scene::validateScene(s);
+    return s;
 }
 
 // Reasons for the looser bounds (docs/numerics.md, "The table of cases").
@@ -180,7 +302,6 @@ const std::vector<StabilityCase>& cases() {
                      aimEpipoleAt(s, 0.0, 0.0, z.aspect());
                      return s;
                  },
-             .raymarchBound = 0.07,
              .why = kAngular,
              .remedy = steps4096});
         add({.name = "epipole_centre_directional", .make = [](const Size& z) {
@@ -316,7 +437,6 @@ const std::vector<StabilityCase>& cases() {
         // from the light, looking back at it: every ray starts in the textured light.
         add({.name = "eye_in_projector_cone",
              .make = [](const Size&) { return eyeAroundSpotAxis(projector(), 6.0, 0.40); },
-             .raymarchBound = 0.04,
              .why = kAngular,
              .remedy = steps4096});
 
@@ -331,7 +451,6 @@ const std::vector<StabilityCase>& cases() {
              .make = [](const Size&) { return withDepth(windowRoom(), 20); }});
         add({.name = "depth_80_point",
              .make = [](const Size&) { return withDepth(windowRoom(), 80); },
-             .minmaxBound = 0.07,
              .why = kDense,
              .remedy =
                  [](render::RenderSettings& s) {
@@ -349,8 +468,6 @@ const std::vector<StabilityCase>& cases() {
              .make = [](const Size&) { return withDepth(canopy(), 1e-6); }});
         add({.name = "depth_80_directional",
              .make = [](const Size&) { return withDepth(canopy(), 80); },
-             .minmaxBound = 0.08,
-             .raymarchBound = 0.09,
              .why = kDenseDirectional,
              .remedy =
                  [](render::RenderSettings& s) {
@@ -367,7 +484,6 @@ const std::vector<StabilityCase>& cases() {
         // --- phase function ---
         add({.name = "g_-0.9_point",
              .make = [](const Size&) { return withG(windowRoom(), -0.9); },
-             .minmaxBound = 0.12,
              .why = kBackward,
              .remedy = [](render::RenderSettings& s) { s.minmax.terms = 0; },
              .reportedResidual = 0.05});
@@ -396,18 +512,18 @@ const std::vector<StabilityCase>& cases() {
 
         // --- occluders and rows ---
         add({.name = "one_texel_occluder_point",
-             .make = [](const Size&) { return oneTexel(LightType::Point); }});
+             .make = [](const Size&) { return oneTexel(LightType::Point); },
+             .without = [](const Size&) { return withoutGeometry(oneTexel(LightType::Point)); }});
         add({.name = "one_texel_occluder_spot",
-             .make = [](const Size&) { return oneTexel(LightType::Spot); }});
+             .make = [](const Size&) { return oneTexel(LightType::Spot); },
+             .without = [](const Size&) { return withoutGeometry(oneTexel(LightType::Spot)); }});
         add({.name = "dense_grate_spot",
              .make = [](const Size&) { return denseGrateScene(LightType::Spot, 160, 0.008); },
-             .raymarchBound = 0.10,
              .why = kGrate,
              .remedy = steps4096,
              .boundHitsExpected = true});
         add({.name = "dense_grate_point",
              .make = [](const Size&) { return denseGrateScene(LightType::Point, 160, 0.012); },
-             .raymarchBound = 0.07,
              .why = kGrate,
              .remedy = steps4096});
         // The directional map spans the whole 12 m floor: the 1 cm bars are about a texel.
@@ -418,7 +534,6 @@ const std::vector<StabilityCase>& cases() {
         // through the colonnade's wall (epipole_off_screen_spot) are entirely shadowed.
         add({.name = "rows_unlit_projector",
              .make = [](const Size&) { return projector(); },
-             .raymarchBound = 0.10,
              .why = kAngular,
              .remedy = steps4096});
 
@@ -431,8 +546,6 @@ const std::vector<StabilityCase>& cases() {
              .size = {3, 7}});
         add({.name = "size_1000x10_point",
              .make = [](const Size&) { return windowRoom(); },
-             .minmaxBound = 0.12,
-             .raymarchBound = 0.15,
              .why = kWide,
              .remedy =
                  [](render::RenderSettings& s) {
@@ -446,8 +559,6 @@ const std::vector<StabilityCase>& cases() {
              .size = {3, 7}});
         add({.name = "size_1x1_directional",
              .make = [](const Size&) { return canopy(); },
-             .minmaxBound = 0.05,
-             .raymarchBound = 0.07,
              .why = kOnePixel,
              .remedy =
                  [](render::RenderSettings& s) {
@@ -465,7 +576,6 @@ const std::vector<StabilityCase>& cases() {
                  }});
         add({.name = "npot_map_333_slices_777_spot",
              .make = [](const Size&) { return projector(); },
-             .raymarchBound = 0.10,
              .why = kAngular,
              .remedy = steps4096,
              .tune =
@@ -494,7 +604,6 @@ const std::vector<StabilityCase>& cases() {
              .scale = 1e4});
         add({.name = "scale_1e4_spot",
              .make = [](const Size&) { return scaledBy(projector(), 1e4); },
-             .raymarchBound = 0.10,
              .why = kAngular,
              .unscaled = projector,
              .scale = 1e4});
@@ -528,8 +637,21 @@ struct MethodRun {
 
 TEST_P(Stability, FiniteAccurateAndBounded) {
     const StabilityCase& c = GetParam();
-    const bool loose = c.minmaxBound > kMinmax || c.raymarchBound > kRaymarch;
-    ASSERT_TRUE(!loose || std::string(c.why).size() > 0) << "a looser bound needs a reason";
+    MeasuredError measured{0.0, 0.0};
+    if (!c.finiteOnly) {
+        const auto found = measuredErrors().find(c.name);
+        ASSERT_NE(found, measuredErrors().end()) << "no measured error for the case";
+        measured = found->second;
+    }
+    // A case without a reason keeps the method's default bound as its ceiling.
+    const bool reasoned = std::string(c.why).size() > 0;
+    const double minmaxBound = reasoned ? boundFromMeasured(measured.minmax)
+                                        : std::min(boundFromMeasured(measured.minmax), kMinmax);
+    const double raymarchBound = reasoned
+                                     ? boundFromMeasured(measured.raymarch)
+                                     : std::min(boundFromMeasured(measured.raymarch), kRaymarch);
+    ASSERT_TRUE(reasoned || (measured.minmax < kMinmax && measured.raymarch < kRaymarch))
+        << "a case measured beyond the default bounds needs a reason";
     const scene::Scene scene = c.make(c.size);
     render::Renderer renderer(context(), scene);
     const auto settings = [&](render::Method method, render::Aov aov, fg::PassForm path) {
@@ -549,29 +671,44 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                                    [](float v) { return v == 0.0f; });
     std::vector<std::pair<std::string, FloatImage>> images{{"reference", reference}};
 
-    FloatImage unscaledReference;
+    std::string line = fmt::format("CASE {} {}x{}:", c.name, c.size.width, c.size.height);
+    // The renders of the same case in another form: the unscaled scene, the scene without its
+    // feature. Each method's scatter of it is compared with this case's.
+    std::optional<scene::Scene> unscaledScene, withoutScene;
+    std::unique_ptr<render::Renderer> unscaledRenderer, withoutRenderer;
     if (c.unscaled) {
-        const scene::Scene original = c.unscaled();
-        render::Renderer unscaledRenderer(context(), original);
-        unscaledReference =
-            unscaledRenderer.render(settings(render::Method::Reference, render::Aov::Scatter, {}))
+        unscaledScene = c.unscaled();
+        unscaledRenderer = std::make_unique<render::Renderer>(context(), *unscaledScene);
+        const FloatImage unscaledReference =
+            unscaledRenderer->render(settings(render::Method::Reference, render::Aov::Scatter, {}))
                 .image;
+        const double referenceScaleError =
+            compareImages(scaled(reference, 1.0 / radianceScale(scene, c.scale)), unscaledReference)
+                .relativeL1;
+        EXPECT_LT(referenceScaleError, kScaleDigits) << "the reference against the unscaled one";
+        line += fmt::format(" reference_scales {:.3g}", referenceScaleError);
+    }
+    if (c.without) {
+        withoutScene = c.without(c.size);
+        withoutRenderer = std::make_unique<render::Renderer>(context(), *withoutScene);
     }
 
     const MethodRun runs[] = {
-        {"minmax", render::Method::Minmax, fg::PassForm::Fragment, c.minmaxBound, kMinmax},
-        {"raymarch_fragment", render::Method::Raymarch, fg::PassForm::Fragment, c.raymarchBound,
+        {"minmax", render::Method::Minmax, fg::PassForm::Fragment, minmaxBound, kMinmax},
+        {"raymarch_fragment", render::Method::Raymarch, fg::PassForm::Fragment, raymarchBound,
          kRaymarch},
-        {"raymarch_compute", render::Method::Raymarch, fg::PassForm::Compute, c.raymarchBound,
+        {"raymarch_compute", render::Method::Raymarch, fg::PassForm::Compute, raymarchBound,
          kRaymarch},
     };
-    std::string line = fmt::format("CASE {} {}x{}:", c.name, c.size.width, c.size.height);
     for (const MethodRun& run : runs) {
         for (const render::Aov aov :
              {render::Aov::Final, render::Aov::Transmittance, render::Aov::Scatter}) {
             const render::FrameResult frame = renderer.render(settings(run.method, aov, run.path));
             EXPECT_EQ(countNonFinite(frame.image), 0u)
                 << run.label << " " << render::toString(aov) << ": NaN or Inf";
+            if (run.method == render::Method::Raymarch) {
+                EXPECT_TRUE(ranInForm(frame, "raymarch", run.path)) << run.label;
+            }
             if (aov == render::Aov::Transmittance) {
                 const auto [lo, hi] =
                     std::minmax_element(frame.image.data.begin(), frame.image.data.end());
@@ -590,14 +727,27 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                     EXPECT_LT(diff.relativeL1, run.bound) << run.label << " against the reference";
                 }
                 line += fmt::format(" {} {:.3g}", run.label, diff.relativeL1);
-                if (c.unscaled) {
+                if (unscaledRenderer) {
                     // scaleScene(k) multiplies the radiance by radianceScale(k): undo it.
-                    const double scaledError =
+                    const FloatImage unscaled =
+                        unscaledRenderer->render(settings(run.method, aov, run.path)).image;
+                    const double scaleError =
                         compareImages(scaled(frame.image, 1.0 / radianceScale(scene, c.scale)),
-                                      unscaledReference)
+                                      unscaled)
                             .relativeL1;
-                    EXPECT_LT(scaledError, run.bound) << run.label << " against the unscaled scene";
-                    line += fmt::format(" (unscaled {:.3g})", scaledError);
+                    EXPECT_LT(scaleError, kScaleDigits)
+                        << run.label << " against the unscaled scene";
+                    line += fmt::format(" (scales {:.3g})", scaleError);
+                }
+                if (withoutRenderer) {
+                    const double withoutError =
+                        compareImages(
+                            withoutRenderer->render(settings(run.method, aov, run.path)).image,
+                            reference)
+                            .relativeL1;
+                    EXPECT_GT(withoutError, run.bound)
+                        << run.label << ": the bound does not see the feature the case is about";
+                    line += fmt::format(" (without {:.3g})", withoutError);
                 }
                 if (c.remedy && !black && run.bound > run.remedyBound &&
                     run.path == fg::PassForm::Fragment) {

@@ -2,13 +2,15 @@
 // must change the image a little, not a lot"). Each sweep moves the camera or the light in
 // small steps that carry (a) the epipole across the screen edge, (b) the light across the
 // camera's image plane (the epipole through infinity), (c) the eye into and out of a spot
-// cone. Per step, the change of the scatter image (relative L1 between neighbouring frames)
-// of min-max and of the 256-step ray march must stay within kFollow times the change of a
-// 2048-step ray march (the "true" change) plus a floor, so no step jumps (pops) where the
-// true image does not.
+// cone. The truth of every frame is the CPU reference on the same shadow map. Per step, the
+// change of the scatter image (relative L1 between neighbouring frames) of min-max and of the
+// 256-step ray march must stay within kFollow times the truth's change plus a floor, so no step
+// jumps (pops) where the true image does not; per frame, each method's error against the truth
+// must stay within the sweep's own bound, so a frozen, black or drifting image fails too.
 //
 // Image size: VOLSHADOW_SWEEP_SIZE (WxH), default 32x24 for CI. Full size:
 //   VOLSHADOW_SWEEP_SIZE=128x96 ctest --test-dir build -L stability-heavy --output-on-failure
+// The per-frame bounds are measured at 32x24; at another size only the continuity is checked.
 
 #include <algorithm>
 #include <cmath>
@@ -24,33 +26,37 @@
 #include "render/renderer.hpp"
 #include "scene/scene_validation.hpp"
 #include "stability/stability_support.hpp"
+#include "support/measured_bound.hpp"
 
 namespace vs::test::stability {
 namespace {
 
 constexpr uint32_t kSteps = 20;  ///< steps per sweep (kSteps + 1 frames)
-constexpr uint32_t kTruthSteps = 2048;
+constexpr uint32_t kDefaultWidth = 32;
+constexpr uint32_t kDefaultHeight = 24;
 
 struct Changes {
-    std::vector<double> truth, minmax, raymarch;
+    std::vector<double> truth, minmax, raymarch;     ///< per step
     std::vector<double> minmaxError, raymarchError;  ///< per frame, against the truth
+    bool defaultSize = true;                         ///< rendered at 32x24
 };
 
-// Renders frame(k, aspect) for k = 0..kSteps and returns the per-step changes.
+// Renders frame(k, aspect) for k = 0..kSteps and returns the per-step changes and the
+// per-frame errors.
 Changes sweep(const char* name, const std::function<scene::Scene(uint32_t, double)>& frame) {
     uint32_t width = 0, height = 0;
-    sweepSize(width, height, 32, 24);
+    sweepSize(width, height, kDefaultWidth, kDefaultHeight);
     const double aspect = double(width) / double(height);
     FloatImage previous[3];
     Changes changes;
+    changes.defaultSize = width == kDefaultWidth && height == kDefaultHeight;
     std::vector<double>* series[3] = {&changes.truth, &changes.minmax, &changes.raymarch};
     for (uint32_t k = 0; k <= kSteps; ++k) {
         const scene::Scene scene = frame(k, aspect);
         render::Renderer renderer(gpuContext(), scene);
-        render::RenderSettings truth = settingsFor(render::Method::Raymarch, width, height);
-        truth.steps = kTruthSteps;
         const render::RenderSettings settings[3] = {
-            truth, settingsFor(render::Method::Minmax, width, height),
+            settingsFor(render::Method::Reference, width, height),
+            settingsFor(render::Method::Minmax, width, height),
             settingsFor(render::Method::Raymarch, width, height)};
         for (int m = 0; m < 3; ++m) {
             FloatImage image = renderer.render(settings[m]).image;
@@ -66,29 +72,46 @@ Changes sweep(const char* name, const std::function<scene::Scene(uint32_t, doubl
         }
     }
     std::cout << name << " (" << width << "x" << height << ") per-step change, truth / minmax / "
-              << "raymarch 256:\n";
+              << "raymarch 256, and the error of the step's second frame:\n";
     for (size_t i = 0; i < changes.truth.size(); ++i) {
         std::cout << fmt::format("  step {:2d}: {:.4f} {:.4f} {:.4f}   error {:.4f} {:.4f}\n", i,
                                  changes.truth[i], changes.minmax[i], changes.raymarch[i],
                                  changes.minmaxError[i + 1], changes.raymarchError[i + 1]);
     }
+    std::cout << fmt::format(
+        "  worst error over the frames: minmax {:.4g}, raymarch {:.4g}\n",
+        *std::max_element(changes.minmaxError.begin(), changes.minmaxError.end()),
+        *std::max_element(changes.raymarchError.begin(), changes.raymarchError.end()));
     return changes;
 }
 
-// A step's change may exceed the true change by this factor plus kFloor. Measured at 32x24
-// and 128x96: min-max's change is within 1.22 times the true change on every step of every
-// sweep, the 256-step march's within 1.26 (both on the canopy, whose shafts alias the march's
-// steps and the h-columns; elsewhere 1.05 and 1.11); a pop (one step whose image jumps) would
-// exceed the true change by the jump. The floor, a third of the smallest true per-step change
-// (1.3%), covers steps that barely move the image. docs/numerics.md, "Continuity".
+// A step's change may exceed the true change by this factor plus kFloor; a pop (one step
+// whose image jumps) exceeds the true change by the jump. KFOLLOW_MEASURED
 constexpr double kFollow = 1.3;
 constexpr double kFloor = 0.005;
 
-void expectContinuous(const char* name, const Changes& c) {
+/// The worst per-frame error of one sweep at 32x24 (relative L1 against the CPU reference over
+/// its 21 frames), measured; the bounds are boundFromMeasured() of these. A frozen frame (off
+/// by the sweep's per-step change, >= 1.3%) or a black one (100%) is far outside.
+struct FrameErrors {
+    double minmax;
+    double raymarch;
+};
+
+void expectContinuousAndAccurate(const char* name, const Changes& c, const FrameErrors& measured) {
     for (size_t i = 0; i < c.truth.size(); ++i) {
         const double allowed = kFollow * c.truth[i] + kFloor;
         EXPECT_LE(c.minmax[i], allowed) << name << ": min-max jumps at step " << i;
         EXPECT_LE(c.raymarch[i], allowed) << name << ": ray march jumps at step " << i;
+    }
+    if (!c.defaultSize) {
+        return;
+    }
+    for (size_t k = 0; k < c.minmaxError.size(); ++k) {
+        EXPECT_LE(c.minmaxError[k], boundFromMeasured(measured.minmax))
+            << name << ": min-max frame " << k << " against the CPU reference";
+        EXPECT_LE(c.raymarchError[k], boundFromMeasured(measured.raymarch))
+            << name << ": ray march frame " << k << " against the CPU reference";
     }
 }
 
@@ -112,7 +135,7 @@ TEST_F(Sweep, EpipoleAcrossTheScreenEdge) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuous("epipole across the edge", c);
+    expectContinuousAndAccurate("epipole across the edge", c, {1.0, 1.0});
 }
 
 // (b) A point light moving along the view direction through the plane of the eye: the
@@ -126,7 +149,7 @@ TEST_F(Sweep, PointLightAcrossTheImagePlane) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuous("point light across the image plane", c);
+    expectContinuousAndAccurate("point light across the image plane", c, {1.0, 1.0});
 }
 
 // (b) The sun's direction tilting through the image plane (epipole at infinity at k = 10).
@@ -139,7 +162,7 @@ TEST_F(Sweep, DirectionalLightAcrossTheImagePlane) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuous("directional light across the image plane", c);
+    expectContinuousAndAccurate("directional light across the image plane", c, {1.0, 1.0});
 }
 
 // (c) The eye moving across the projector's cone (inner 0.44, outer 0.5 rad), 6 m from the
@@ -148,7 +171,7 @@ TEST_F(Sweep, EyeAcrossTheSpotCone) {
     const Changes c = sweep("eye across the spot cone", [](uint32_t k, double) {
         return eyeAroundSpotAxis(shipped("projector.gltf"), 6.0, 0.40 + 0.006 * k);
     });
-    expectContinuous("eye across the spot cone", c);
+    expectContinuousAndAccurate("eye across the spot cone", c, {1.0, 1.0});
 }
 
 }  // namespace

@@ -439,6 +439,11 @@ std::vector<RefusalCase> cases() {
     return c;
 }
 
+// gtest prints a case by its name, not its bytes.
+void PrintTo(const RefusalCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
 class SceneRefusal : public ::testing::TestWithParam<RefusalCase> {};
 
 TEST_P(SceneRefusal, NamesFileFieldAndProblem) {
