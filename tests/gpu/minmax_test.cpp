@@ -12,6 +12,7 @@
 #include "image/compare.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
+#include "support/measured_bound.hpp"
 
 namespace vs::test {
 namespace {
@@ -189,9 +190,14 @@ TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
     const double discError = compareImages(minmax.image, reference, marched).relativeL1;
     std::cout << "epipole switch: marched disc " << discError << ", ring " << ringError << ", rest "
               << restError << "\n";
-    EXPECT_LT(discError, 0.02) << "the march near the light";
-    EXPECT_LT(ringError, 0.02) << "the min-max pixels next to the switch";
-    EXPECT_LT(std::abs(ringError - discError), 0.02) << "a step in error across the switch";
+    // Measured at 128x96: disc 0.147%, ring 0.151%, rest 0.747% (shadow edges of the window).
+    EXPECT_LT(discError, boundFromMeasured(0.00147)) << "the march near the light";
+    EXPECT_LT(ringError, boundFromMeasured(0.00151)) << "the min-max pixels next to the switch";
+    EXPECT_LT(restError, boundFromMeasured(0.00748)) << "the min-max pixels away from the switch";
+    // No step across the switch: the ring is no worse than its neighbourhood on either side,
+    // the marched disc and the rest of the image.
+    EXPECT_LT(ringError, kMeasuredHeadroom * discError) << "a step in error across the switch";
+    EXPECT_LT(ringError, restError) << "the pixels next to the switch worse than the rest";
 }
 
 std::string graphOf(const char* sceneName) {

@@ -43,35 +43,47 @@ struct ImageCase {
     double bound;
 };
 
-// A tile's error: sum over the tile of |a - r|, over the sum of |r| of a mean tile (the
-// image's sum over the number of tiles). The image's relative L1 is the mean of it over the
-// tiles; a tile of black reference pixels is judged against the same mean, not against 0.
-constexpr uint32_t kTile = 16;
-constexpr double kTileBound = 1.0;  // TILE_BOUND
-
-double worstTileError(const FloatImage& a, const FloatImage& r) {
-    const uint32_t tilesX = (a.width + kTile - 1) / kTile;
-    const uint32_t tilesY = (a.height + kTile - 1) / kTile;
-    std::vector<double> tileDiff(size_t{tilesX} * tilesY, 0.0);
-    double total = 0.0;
-    for (uint32_t y = 0; y < a.height; ++y) {
-        for (uint32_t x = 0; x < a.width; ++x) {
-            for (uint32_t c = 0; c < a.channelCount(); ++c) {
-                tileDiff[size_t{y / kTile} * tilesX + x / kTile] +=
-                    std::abs(double(a.at(x, y, c)) - double(r.at(x, y, c)));
-                total += std::abs(double(r.at(x, y, c)));
-            }
-        }
-    }
-    const double meanTile = total / double(tileDiff.size());
-    const double worst = *std::max_element(tileDiff.begin(), tileDiff.end());
-    return meanTile > 0.0 ? worst / meanTile : (worst > 0.0 ? HUGE_VAL : 0.0);
-}
-
 std::string caseName(const ImageCase& c) {
     return fmt::format("{}_{}_{}_{}", std::filesystem::path(c.scene).stem().string(),
                        render::toString(c.method), render::toString(c.aov),
                        c.path == fg::PassForm::Compute ? "compute" : "fragment");
+}
+
+// A tile's error: sum over the tile of |a - r| over the tile's own sum of |r|, or over a mean
+// tile's (the image's sum over the number of tiles) where the tile is darker, so that a black
+// tile is judged against the image's light, not against 0. A change by the same fraction
+// everywhere (what another LLVM's float contraction or libm does) gives that fraction in every
+// tile and in the whole image alike; a change confined to a few tiles is diluted in the whole
+// image by the number of tiles (192 at 256x192) but not in its tiles.
+constexpr uint32_t kTile = 16;
+// A tile may differ by twice the whole image's bound: rounding differences spread unevenly.
+// Measured on this machine: 0 (bit for bit the references) except the window_room and canopy
+// min-max images, whose references predate small intended changes of the method (worst tile
+// 7.5e-4 and 2.5e-4, whole image 1.3e-4 and 1.9e-5).
+constexpr double kTileBoundPerImageBound = 2.0;
+
+double worstTileError(const FloatImage& a, const FloatImage& r) {
+    const uint32_t tilesX = (a.width + kTile - 1) / kTile;
+    const uint32_t tilesY = (a.height + kTile - 1) / kTile;
+    std::vector<double> diff(size_t{tilesX} * tilesY, 0.0), light(diff.size(), 0.0);
+    double total = 0.0;
+    for (uint32_t y = 0; y < a.height; ++y) {
+        for (uint32_t x = 0; x < a.width; ++x) {
+            const size_t tile = size_t{y / kTile} * tilesX + x / kTile;
+            for (uint32_t c = 0; c < a.channelCount(); ++c) {
+                diff[tile] += std::abs(double(a.at(x, y, c)) - double(r.at(x, y, c)));
+                light[tile] += std::abs(double(r.at(x, y, c)));
+                total += std::abs(double(r.at(x, y, c)));
+            }
+        }
+    }
+    const double meanTile = total / double(diff.size());
+    double worst = 0.0;
+    for (size_t t = 0; t < diff.size(); ++t) {
+        const double scale = std::max(light[t], meanTile);
+        worst = std::max(worst, scale > 0.0 ? diff[t] / scale : (diff[t] > 0.0 ? HUGE_VAL : 0.0));
+    }
+    return worst;
 }
 
 // gtest prints a case by its name, not its bytes.
@@ -185,9 +197,10 @@ TEST_P(ImageTest, MatchesStoredReference) {
     const FloatImage expected = readImage(reference);
     const ImageDiff diff = compareImages(image, expected);
     const double tileError = worstTileError(image, expected);
+    const double tileBound = kTileBoundPerImageBound * c.bound;
     std::cout << name << ": relative L1 " << diff.relativeL1 << ", worst tile " << tileError
               << ", max |a-r| " << diff.maxAbs << "\n";
-    if (!(diff.relativeL1 <= c.bound) || !(tileError <= kTileBound)) {
+    if (!(diff.relativeL1 <= c.bound) || !(tileError <= tileBound)) {
         const std::filesystem::path out =
             std::filesystem::path(VOLSHADOW_BINARY_DIR) / "image-output";
         std::filesystem::create_directories(out);
@@ -195,7 +208,7 @@ TEST_P(ImageTest, MatchesStoredReference) {
         writeImage(out / (name + ".png"), image);
         writeImage(out / (name + "_diff.exr"), diffImage(image, expected));
         ADD_FAILURE() << name << ": relative L1 " << diff.relativeL1 << " (bound " << c.bound
-                      << "), worst 16x16 tile " << tileError << " (bound " << kTileBound
+                      << "), worst 16x16 tile " << tileError << " (bound " << tileBound
                       << "), max |a-r| " << diff.maxAbs << " at " << diff.worstX << ","
                       << diff.worstY << "; new image and diff in " << out;
     }

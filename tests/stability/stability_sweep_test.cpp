@@ -86,7 +86,12 @@ Changes sweep(const char* name, const std::function<scene::Scene(uint32_t, doubl
 }
 
 // A step's change may exceed the true change by this factor plus kFloor; a pop (one step
-// whose image jumps) exceeds the true change by the jump. KFOLLOW_MEASURED
+// whose image jumps) exceeds the true change by the jump. Measured at 32x24 against the CPU
+// reference: min-max's change is within 1.13 times the true change on every step of every
+// sweep, the 256-step march's within 1.25 (both in the directional sweep, whose shafts alias
+// the march's steps and the h-columns; elsewhere 1.06 and 1.11). The floor, a third of the
+// smallest true per-step change (1.3%), covers steps that barely move the image.
+// docs/numerics.md, "Continuity".
 constexpr double kFollow = 1.3;
 constexpr double kFloor = 0.005;
 
@@ -135,7 +140,7 @@ TEST_F(Sweep, EpipoleAcrossTheScreenEdge) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuousAndAccurate("epipole across the edge", c, {1.0, 1.0});
+    expectContinuousAndAccurate("epipole across the edge", c, {0.0056, 0.00404});
 }
 
 // (b) A point light moving along the view direction through the plane of the eye: the
@@ -149,7 +154,7 @@ TEST_F(Sweep, PointLightAcrossTheImagePlane) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuousAndAccurate("point light across the image plane", c, {1.0, 1.0});
+    expectContinuousAndAccurate("point light across the image plane", c, {0.00535, 2.34e-5});
 }
 
 // (b) The sun's direction tilting through the image plane (epipole at infinity at k = 10).
@@ -162,7 +167,7 @@ TEST_F(Sweep, DirectionalLightAcrossTheImagePlane) {
         scene::validateScene(s);
         return s;
     });
-    expectContinuousAndAccurate("directional light across the image plane", c, {1.0, 1.0});
+    expectContinuousAndAccurate("directional light across the image plane", c, {0.0155, 0.0242});
 }
 
 // (c) The eye moving across the projector's cone (inner 0.44, outer 0.5 rad), 6 m from the
@@ -171,7 +176,7 @@ TEST_F(Sweep, EyeAcrossTheSpotCone) {
     const Changes c = sweep("eye across the spot cone", [](uint32_t k, double) {
         return eyeAroundSpotAxis(shipped("projector.gltf"), 6.0, 0.40 + 0.006 * k);
     });
-    expectContinuousAndAccurate("eye across the spot cone", c, {1.0, 1.0});
+    expectContinuousAndAccurate("eye across the spot cone", c, {0.00735, 0.0261});
 }
 
 }  // namespace
