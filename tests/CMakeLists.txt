@@ -92,6 +92,16 @@ add_test(NAME cli.volshadow
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
 
+# The viewer under a virtual X server (xvfb-run, Debian's xvfb): a scripted path on two
+# shipped scenes, compared with `volshadow render` (tests/viewer/viewer_test.sh).
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME viewer.xvfb_script
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+          bash "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh" $<TARGET_FILE:volshadow>
+          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/viewer-work")
+set_tests_properties(viewer.xvfb_script PROPERTIES LABELS "gpu;viewer" ENVIRONMENT "${gpu_env}"
+  TIMEOUT 300)
+
 # Formatting is checked, not hoped for.
 add_test(NAME lint.clang_format
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")

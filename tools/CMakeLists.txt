@@ -1,4 +1,5 @@
 add_subdirectory(host_stand_in)
+add_subdirectory(viewer)
 add_subdirectory(volshadow)
 add_subdirectory(scenegen)
 add_subdirectory(bench)

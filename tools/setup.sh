@@ -8,11 +8,12 @@ packages=(
   cmake ninja-build g++ pkg-config
   glslang-tools glslang-dev spirv-tools spirv-headers
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
-  libglfw3-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev
+  libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools
   libeigen3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-tidy clang-format graphviz
+  xvfb xauth
   nodejs npm
 )
 

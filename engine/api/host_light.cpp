@@ -128,7 +128,12 @@ HostLight hostLight(const volshadow::LightInput& light, const volshadow::ShadowM
     if (shadow.size < 16 || shadow.size > dx9::kMaxImageSide) {
         failField("shadowMap.size", shadow.size, "must be between 16 and {}", dx9::kMaxImageSide);
     }
-    if (!isSampledDepth(shadow.format)) {
+    const bool distances = shadow.kind == volshadow::ShadowMapKind::Distance;
+    if (distances && shadow.format != VK_FORMAT_R32_SFLOAT) {
+        failField("shadowMap.format", int(shadow.format),
+                  "ShadowMapKind::Distance takes R32_SFLOAT (distances from the light)");
+    }
+    if (!distances && !isSampledDepth(shadow.format)) {
         failField("shadowMap.format", int(shadow.format),
                   "takes a depth format (D16, D24, D32) or R32_SFLOAT/R16_SFLOAT holding depth");
     }
@@ -152,8 +157,9 @@ HostLight hostLight(const volshadow::LightInput& light, const volshadow::ShadowM
         out.projection.depthRange =
             perspectiveDepthRange(first, out.light.position, reversed, fallback);
     }
-    out.shadow.params = glm::vec4(float(layers), reversed ? 0.0f : 1.0f,
-                                  light.type == LightType::Directional ? 1.0f : 0.0f, 0.0f);
+    out.shadow.params =
+        glm::vec4(float(layers), reversed ? 0.0f : 1.0f,
+                  light.type == LightType::Directional ? 1.0f : 0.0f, distances ? 1.0f : 0.0f);
     out.shadowSize = shadow.size;
     out.layered = layers == 6;
     return out;

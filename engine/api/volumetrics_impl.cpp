@@ -107,6 +107,20 @@ void checkOutput(const volshadow::OutputDesc& o) {
     }
 }
 
+// Whether a slot's copy of the host's shadow map, resampled from `before`, still holds for
+// `now`: the host says the map is the same version, and nothing that shapes the copy moved.
+bool shadowCopyHolds(const volshadow::FrameInputs& before, const volshadow::FrameInputs& now) {
+    const volshadow::ShadowMapInput& a = before.shadowMap;
+    const volshadow::ShadowMapInput& b = now.shadowMap;
+    const volshadow::LightInput& la = before.light;
+    const volshadow::LightInput& lb = now.light;
+    return b.contentVersion != 0 && a.contentVersion == b.contentVersion && a.kind == b.kind &&
+           a.format == b.format && a.size == b.size && a.convention == b.convention &&
+           a.viewProjection == b.viewProjection && a.layout == b.layout && la.type == lb.type &&
+           la.position == lb.position && la.direction == lb.direction && la.up == lb.up &&
+           la.outerConeAngle == lb.outerConeAngle;
+}
+
 fg::PhysicalImage placeholder(const fg::ImageDesc& desc) {
     fg::PhysicalImage image;
     image.desc = desc;
@@ -217,6 +231,7 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
         passes::addHostDepthPass(graph, *slot.resources, width, height, imports.depth.handle,
                                  fragmentRead(inputs.depth.layout), view.depth);
     fg::ImageHandle shadowMap;
+    bool shadowResampled = false;
     if (light.shadowed) {
         const fg::ImageDesc hostDesc{.width = inputs.shadowMap.size,
                                      .height = inputs.shadowMap.size,
@@ -229,15 +244,27 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
             slot.shadowMap = std::make_unique<vk::Image>(
                 context_, mapDesc,
                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+            slot.shadowSource.reset();
         }
-        // Written whole each frame, so its previous content is discarded.
-        const fg::ImageHandle target =
-            graph.importImage("shadow-map", slot.shadowMap->physical(), fg::access::kNone,
-                              fg::access::kSampledFragment);
-        shadowMap = passes::addHostShadowPasses(
-            graph, *slot.resources, light.projection, light.shadowSize, imports.shadowMap.handle,
-            fragmentRead(inputs.shadowMap.layout), light.layered, slot.hostShadowUniforms.handle(),
-            target);
+        if (slot.shadowSource && shadowCopyHolds(*slot.shadowSource, inputs)) {
+            // The slot's copy is of this very map: sampled as the last frame left it.
+            shadowMap =
+                graph.importImage("shadow-map", slot.shadowMap->physical(),
+                                  fg::access::kSampledFragment, fg::access::kSampledFragment);
+        } else {
+            // Written whole, so its previous content is discarded.
+            const fg::ImageHandle target =
+                graph.importImage("shadow-map", slot.shadowMap->physical(), fg::access::kNone,
+                                  fg::access::kSampledFragment);
+            shadowMap = passes::addHostShadowPasses(
+                graph, *slot.resources, light.projection, light.shadowSize,
+                imports.shadowMap.handle, fragmentRead(inputs.shadowMap.layout), light.layered,
+                slot.hostShadowUniforms.handle(), target);
+            slot.shadowSource = inputs;
+            shadowResampled = true;
+        }
+    } else {
+        slot.shadowSource.reset();
     }
     fg::ImageHandle scatter;
     if (medium) {
@@ -257,9 +284,13 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
         imports.scatter = import("host-scatter", outputDesc, fg::access::kNone, written);
         imports.transmittance =
             import("host-transmittance", outputDesc, fg::access::kNone, written);
+        const passes::ScatterAlpha alpha = !inputs.output.statusInScatterAlpha
+                                               ? passes::ScatterAlpha::One
+                                           : minmaxMethod ? passes::ScatterAlpha::Status
+                                                          : passes::ScatterAlpha::Marched;
         passes::addHostOutputPass(graph, *slot.resources, scatter, surface, imports.scatter.handle,
-                                  imports.transmittance.handle, inputs.output.format,
-                                  view.flipRows);
+                                  imports.transmittance.handle, inputs.output.format, view.flipRows,
+                                  alpha);
     } else if (medium) {
         imports.color = import("host-color", outputDesc, fg::access::kColorAttachment,
                                fg::access::kColorAttachment);
@@ -270,6 +301,7 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
 
     slot.report = {};
     slot.report.passes = graph.orderedPasses();
+    slot.report.shadowMapResampled = shadowResampled;
     if (slot.minmax && slot.minmax->tables) {
         slot.report.svdTerms = slot.minmax->tables->terms;
         slot.report.svdResidual = slot.minmax->tables->maxResidual;

@@ -3,6 +3,7 @@
 // graph of the slot's frame and the images volshadow keeps.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fg/frame_graph.hpp"
@@ -49,6 +50,8 @@ public:
         std::unique_ptr<passes::PassResources> resources;
         std::unique_ptr<passes::MinmaxFrameState> minmax;
         std::unique_ptr<vk::Image> shadowMap;  ///< volshadow's layout, persistent
+        /// What `shadowMap` was last resampled from, while its copy holds (contentVersion != 0).
+        std::optional<volshadow::FrameInputs> shadowSource;
         std::unique_ptr<fg::FrameGraph> graph;
         Imports imports;
         volshadow::FrameInputs inputs;

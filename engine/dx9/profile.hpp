@@ -14,12 +14,15 @@ inline constexpr uint32_t kMaxColorAttachments = 4;
 inline constexpr uint32_t kMaxFragmentTextures = 16;
 inline constexpr uint32_t kMaxVertexTextures = 4;
 
-/// Render-target and texture formats a DX9-class part has: RGBA8, 16/32-bit float with 1, 2
+/// Render-target and texture formats a DX9-class part has: RGBA8 (either byte order: BGRA is
+/// D3DFMT_A8R8G8B8, the back buffer's, which a swapchain image has), 16/32-bit float with 1, 2
 /// or 4 channels. Depth formats are allowed for depth attachments only.
 inline bool isColorFormatAllowed(VkFormat format) {
     switch (format) {
         case VK_FORMAT_R8G8B8A8_UNORM:
         case VK_FORMAT_R8G8B8A8_SRGB:
+        case VK_FORMAT_B8G8R8A8_UNORM:
+        case VK_FORMAT_B8G8R8A8_SRGB:
         case VK_FORMAT_R16_SFLOAT:
         case VK_FORMAT_R16G16_SFLOAT:
         case VK_FORMAT_R16G16B16A16_SFLOAT:

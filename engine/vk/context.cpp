@@ -81,9 +81,9 @@ Context::Context(const ContextOptions& options) {
         }
     }
     try {
-        createInstance();
+        createInstance(options.instanceExtensions);
         pickPhysicalDevice(wanted);
-        createDevice();
+        createDevice(options.deviceExtensions);
     } catch (...) {
         // The destructor does not run for a constructor that throws.
         release();
@@ -144,14 +144,14 @@ void Context::release() {
     }
 }
 
-void Context::createInstance() {
+void Context::createInstance(const std::vector<const char*>& extraExtensions) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "volshadow";
     app.pEngineName = "volshadow";
     app.apiVersion = VK_API_VERSION_1_3;
 
     std::vector<const char*> layers;
-    std::vector<const char*> extensions;
+    std::vector<const char*> extensions = extraExtensions;
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
         VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
@@ -262,7 +262,7 @@ void Context::pickPhysicalDevice(const std::string& wanted) {
     }
 }
 
-void Context::createDevice() {
+void Context::createDevice(const std::vector<const char*>& extraExtensions) {
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice_, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
@@ -287,13 +287,16 @@ void Context::createDevice() {
     queueInfo.pQueuePriorities = &priority;
 
     const RequiredFeatureChain features;
-    const std::span<const char* const> extensions = requiredDeviceExtensions();
+    const std::span<const char* const> required = requiredDeviceExtensions();
+    deviceExtensions_.assign(required.begin(), required.end());
+    deviceExtensions_.insert(deviceExtensions_.end(), extraExtensions.begin(),
+                             extraExtensions.end());
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features.features;
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-    info.ppEnabledExtensionNames = extensions.data();
+    info.enabledExtensionCount = static_cast<uint32_t>(deviceExtensions_.size());
+    info.ppEnabledExtensionNames = deviceExtensions_.data();
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, allocator_, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     loadDeviceFunctions();

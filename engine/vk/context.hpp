@@ -22,6 +22,10 @@ namespace vs::vk {
 struct ContextOptions {
     bool validate = false;  ///< also turned on by the environment variable VOLSHADOW_VALIDATE=1
     std::string device;     ///< "" = lavapipe if present, else the first device; or index/name
+    /// Enabled besides volshadow's own: a windowed tool's surface extensions (instance) and
+    /// VK_KHR_swapchain (device).
+    std::vector<const char*> instanceExtensions;
+    std::vector<const char*> deviceExtensions;
 };
 
 /// Validation messages seen so far (thread-safe: the layer may call from any thread).
@@ -71,6 +75,8 @@ public:
     bool validationEnabled() const { return validate_; }
     /// Whether the instance and device are the host's (HostDevice) rather than volshadow's.
     bool hostOwned() const { return hostOwned_; }
+    /// The device extensions enabled at vkCreateDevice (volshadow's own device).
+    std::span<const char* const> enabledDeviceExtensions() const { return deviceExtensions_; }
     /// Host allocation callbacks for every object created on this device (null: the driver's).
     const VkAllocationCallbacks* allocator() const { return allocator_; }
     const ValidationLog& validationLog() const { return log_; }
@@ -87,9 +93,9 @@ public:
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
 private:
-    void createInstance();
+    void createInstance(const std::vector<const char*>& extraExtensions);
     void pickPhysicalDevice(const std::string& wanted);
-    void createDevice();
+    void createDevice(const std::vector<const char*>& extraExtensions);
     void loadDeviceFunctions();
     void release();
 
@@ -97,6 +103,7 @@ private:
     bool hostOwned_ = false;
     const VkAllocationCallbacks* allocator_ = nullptr;
     ValidationLog log_;
+    std::vector<const char*> deviceExtensions_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;

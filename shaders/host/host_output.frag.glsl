@@ -22,6 +22,10 @@ void main() {
     }
     vec2 uv = pixel * frame.imageSize.zw;
     float len = rayLength(cameraRay(pixel), textureLod(surfaceDistanceMap, uv, 0.0).r);
-    scatterOut = vec4(textureLod(scatterRadiance, uv, 0.0).rgb, 1.0);
+    vec4 scatter = textureLod(scatterRadiance, uv, 0.0);
+    // mode.z: what alpha carries (passes::ScatterAlpha): 1; the min-max status the scatter
+    // pass wrote; 0, every pixel ray-marched.
+    float alpha = host.mode.z < 0.5 ? 1.0 : (host.mode.z < 1.5 ? scatter.a : 0.0);
+    scatterOut = vec4(scatter.rgb, alpha);
     transmittanceOut = vec4(exp(-frame.sigmaT.rgb * len), 1.0);
 }

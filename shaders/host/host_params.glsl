@@ -18,7 +18,8 @@ struct HostShadowParams {
     mat4 viewProjection[6];         // world -> clip of each host layer
     mat4 inverseViewProjection[6];  // clip -> world
     // x: host layers (1 or 6); y: the depth an empty texel holds (1 standard, 0 reversed);
-    // z: 1 when the map is orthographic (a directional light); w unused.
+    // z: 1 when the map is orthographic (a directional light); w: 1 when the texels hold
+    // distances from the light (ShadowMapKind::Distance), 0 depth.
     vec4 params;
 };
 
@@ -36,7 +37,8 @@ struct HostFaceParams {
 // Push constants of the output passes.
 struct HostOutputParams {
     // x: 1 when the host's rows run bottom to top (a GL-style projection); y: 1 for the
-    // composite's transmittance draw, 0 for its in-scattering draw.
+    // composite's transmittance draw, 0 for its in-scattering draw; z: what the scatter
+    // output's alpha holds (passes::ScatterAlpha); w unused.
     vec4 mode;
 };
 

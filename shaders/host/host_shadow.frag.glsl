@@ -59,7 +59,11 @@ void main() {
             discard;  // another layer's draw writes this texel
         }
         float depth = textureLod(hostShadow, 0.5 * ndc.xy + 0.5, 0.0).r;
-        if (depth != hs.params.y) {
+        if (hs.params.w > 0.5) {
+            // Distances already, measured from the light (the directional map's clip-depth-0
+            // plane, which is volshadow's start plane: engine/api/host_light.cpp).
+            stored = depth >= 0.5 * kNoOccluder ? kNoOccluder : depth;
+        } else if (depth != hs.params.y) {
             vec4 q = hs.inverseViewProjection[k] * vec4(ndc.xy, depth, 1.0);
             vec3 occluder = q.xyz / q.w;
             stored = directional ? dot(occluder - origin, frame.lightForward.xyz)

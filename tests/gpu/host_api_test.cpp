@@ -15,24 +15,28 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>
 
+#include "fg/vulkan_backend.hpp"
 #include "gpu/gpu_fixture.hpp"
+#include "host_stand_in/host_raster.hpp"
 #include "image/compare.hpp"
 #include "passes/camera/camera_pass.hpp"
+#include "passes/frame_uniforms.hpp"
 #include "passes/gpu_scene.hpp"
+#include "passes/shadow_map/shadow_map_pass.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/light_projection.hpp"
-#include "host_stand_in/host_raster.hpp"
 #include "vk/device_requirements.hpp"
+#include "vk/pipeline_library.hpp"
 #include "volshadow/volshadow.hpp"
 
 namespace vs::test {
 namespace {
 
-using volshadow::DepthConvention;
-using volshadow::DepthKind;
 using host_stand_in::hostDepthReadable;
 using host_stand_in::rasterDepth;
+using volshadow::DepthConvention;
+using volshadow::DepthKind;
 
 constexpr uint32_t kWidth = 64;
 constexpr uint32_t kHeight = 48;
@@ -145,6 +149,11 @@ struct HostFrame {
     FloatImage transmittance;
     FloatImage color;  ///< HostOptions::compositeOver
     std::vector<std::string> passes;
+    std::vector<float> scatterAlpha;  ///< the scatter image's alpha, per pixel
+    /// Per frame of HostOptions::frames: FrameReport::shadowMapResampled and the passes.
+    std::vector<bool> resampled;
+    std::vector<std::vector<std::string>> framePasses;
+    std::vector<FloatImage> frameScatter;
 };
 
 enum class Way { Record, Plan };
@@ -158,7 +167,41 @@ struct HostOptions {
     /// Composite into an RGBA16F colour target filled with this radiance (HostFrame::color)
     /// instead of writing the two images.
     std::optional<glm::vec3> compositeOver;
+    /// Hand in volshadow's own shadow pass's map (R32F distances, its matrices) as
+    /// ShadowMapKind::Distance instead of the convention's depth map.
+    bool distanceShadow = false;
+    /// Frames to run on the same frame slot (HostFrame::resampled, framePasses, frameScatter);
+    /// `perFrame` changes the inputs of frame k before its update().
+    uint32_t frames = 1;
+    std::function<void(volshadow::FrameInputs&, uint32_t frame)> perFrame;
 };
+
+/// volshadow's own shadow pass into an R32F map of distances (its layout, `projection`),
+/// left readable by fragment and compute shaders.
+std::unique_ptr<vk::Image> distanceShadowMap(vk::Context& context, const passes::GpuScene& gpu,
+                                             const scene::LightProjection& projection) {
+    auto image = std::make_unique<vk::Image>(
+        context, passes::shadowMapDesc(projection, kShadowSize),
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+    vk::PipelineLibrary pipelines(context);
+    vk::Buffer uniforms(context, sizeof(passes::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    const passes::PassResources resources{.pipelines = pipelines,
+                                          .nearest = VK_NULL_HANDLE,
+                                          .linear = VK_NULL_HANDLE,
+                                          .frameUniforms = uniforms.handle(),
+                                          .frameUniformBytes = sizeof(passes::FrameUniforms),
+                                          .scene = gpu.scene(),
+                                          .shadowed = true,
+                                          .geometry = &gpu};
+    fg::FrameGraph graph;
+    const fg::ImageHandle target =
+        graph.importImage("shadow map", image->physical(), vk::access::kNone, hostDepthReadable());
+    (void)passes::addShadowMapPasses(graph, resources, projection, kShadowSize, target);
+    graph.compile();
+    fg::TransientPool pool(context);
+    (void)fg::runGraph(context, graph, pool);
+    return image;
+}
 
 /// A host graph in a few lines: allocates the intermediates, places a barrier before each
 /// use the plan lists, and records the passes in order.
@@ -270,11 +313,16 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
         vk::uploadImage(context, *depth, std::as_bytes(std::span(linear)), hostDepthReadable());
     }
-    const std::vector<glm::mat4> shadowVps = shadowMatrices(lightProjection, c.shadow);
-    const std::unique_ptr<vk::Image> shadow =
-        s.hasGeometry() ? rasterDepth(context, gpu, shadowVps, kShadowSize, kShadowSize,
-                                      c.shadowFormat, c.shadow == DepthConvention::Reversed)
-                        : nullptr;
+    std::vector<glm::mat4> shadowVps = shadowMatrices(lightProjection, c.shadow);
+    std::unique_ptr<vk::Image> shadow;
+    if (s.hasGeometry() && options.distanceShadow) {
+        shadow = distanceShadowMap(context, gpu, lightProjection);
+        shadowVps.assign(lightProjection.viewProjection.begin(),
+                         lightProjection.viewProjection.begin() + lightProjection.faces);
+    } else if (s.hasGeometry()) {
+        shadow = rasterDepth(context, gpu, shadowVps, kShadowSize, kShadowSize, c.shadowFormat,
+                             c.shadow == DepthConvention::Reversed);
+    }
 
     const std::unique_ptr<HostDeviceState> host = hostDeviceOf(context);
     host->device.allocator = options.allocator;
@@ -297,7 +345,10 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
                 .innerConeAngle = float(l.innerConeAngle),
                 .outerConeAngle = float(l.outerConeAngle)};
     in.shadowMap.present = shadow != nullptr;
-    in.shadowMap.format = c.shadowFormat;
+    in.shadowMap.format = options.distanceShadow ? VK_FORMAT_R32_SFLOAT : c.shadowFormat;
+    if (options.distanceShadow) {
+        in.shadowMap.kind = volshadow::ShadowMapKind::Distance;
+    }
     in.shadowMap.size = kShadowSize;
     in.shadowMap.convention = c.shadow;
     for (size_t k = 0; k < shadowVps.size(); ++k) {
@@ -319,7 +370,6 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         options.tweak(in);
     }
     const uint32_t slot = 1;
-    volumetrics->update(slot, in);
 
     const vk::ImageDesc outputDesc{.width = kWidth, .height = kHeight};
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
@@ -348,20 +398,6 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         .scatter = {scatter.handle(), scatter.view()},
         .transmittance = {transmittance.handle(), transmittance.view()},
         .color = {color.handle(), color.view()}};
-    std::vector<std::unique_ptr<vk::Image>> intermediates;
-    context.submitAndWait([&](VkCommandBuffer cmd) {
-        if (options.way == Way::Record) {
-            volumetrics->record(cmd, slot, images);
-            return;
-        }
-        recordPlan(context, cmd, volumetrics->plan(slot),
-                   {{"host-depth", images.depth},
-                    {"host-shadow-map", images.shadowMap},
-                    {"host-scatter", images.scatter},
-                    {"host-transmittance", images.transmittance},
-                    {"host-color", images.color}},
-                   intermediates);
-    });
     const vk::Access written{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, "host-output"};
     const auto rgb = [](const std::vector<float>& rgba) {
@@ -374,6 +410,31 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         return image;
     };
     HostFrame out;
+    std::vector<std::unique_ptr<vk::Image>> intermediates;
+    for (uint32_t frame = 0; frame < std::max(options.frames, 1u); ++frame) {
+        if (options.perFrame) {
+            options.perFrame(in, frame);
+        }
+        volumetrics->update(slot, in);
+        context.submitAndWait([&](VkCommandBuffer cmd) {
+            if (options.way == Way::Record) {
+                volumetrics->record(cmd, slot, images);
+                return;
+            }
+            recordPlan(context, cmd, volumetrics->plan(slot),
+                       {{"host-depth", images.depth},
+                        {"host-shadow-map", images.shadowMap},
+                        {"host-scatter", images.scatter},
+                        {"host-transmittance", images.transmittance},
+                        {"host-color", images.color}},
+                       intermediates);
+        });
+        out.resampled.push_back(volumetrics->report(slot).shadowMapResampled);
+        out.framePasses.push_back(volumetrics->report(slot).passes);
+        if (!options.compositeOver) {
+            out.frameScatter.push_back(rgb(vk::readbackFloats(context, scatter, written)));
+        }
+    }
     if (options.compositeOver) {
         const std::vector<std::byte> bytes =
             vk::readbackImage(context, color, vk::access::kColorAttachment);
@@ -385,7 +446,11 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         }
         out.color = rgb(rgba);
     } else {
-        out.scatter = rgb(vk::readbackFloats(context, scatter, written));
+        const std::vector<float> rgba = vk::readbackFloats(context, scatter, written);
+        out.scatter = rgb(rgba);
+        for (size_t i = 3; i < rgba.size(); i += 4) {
+            out.scatterAlpha.push_back(rgba[i]);
+        }
         out.transmittance = rgb(vk::readbackFloats(context, transmittance, written));
     }
     out.passes = volumetrics->report(slot).passes;
@@ -423,6 +488,10 @@ scene::Scene shipped(const char* name) {
 }
 
 class HostApi : public GpuTest {};
+
+// A distance map in volshadow's layout against volshadow's renderer (which samples the same
+// map): to be measured.
+constexpr double kDistanceMapBound = 1e-4;
 
 TEST_F(HostApi, StandardD32MatchesTheOwnRendererOnEveryLight) {
     for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
@@ -544,6 +613,91 @@ TEST_F(HostApi, MinmaxThroughTheHostMatchesTheOwnRenderer) {
     }
 }
 
+TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutIsCopiedExactly) {
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        render::Renderer renderer(context(), s);
+        const FloatImage own = renderer.render(ownSettings(render::Aov::Scatter)).image;
+        // The camera's depth as eye distances too: then nothing of the host path converts
+        // depth, and only the camera rebuilt from float matrices differs from the renderer.
+        const HostFrame host = renderThroughHost(
+            context(), s, {"eye-distance-r32f", DepthKind::EyeDistance, VK_FORMAT_R32_SFLOAT},
+            raymarchSettings(), {.distanceShadow = true});
+        const HostFrame depth = renderThroughHost(
+            context(), s, {"eye-distance-r32f", DepthKind::EyeDistance, VK_FORMAT_R32_SFLOAT},
+            raymarchSettings());
+        EXPECT_EQ(countNonFinite(host.scatter), 0u);
+        const ImageDiff diff = compareImages(host.scatter, own);
+        const ImageDiff viaDepth = compareImages(depth.scatter, own);
+        std::cout << name << ": distance map vs own scatter rel L1 " << diff.relativeL1 << " max "
+                  << diff.maxAbs << " (a D32 map: rel L1 " << viaDepth.relativeL1 << ")\n";
+        EXPECT_LT(diff.relativeL1, kDistanceMapBound) << name;
+    }
+}
+
+TEST_F(HostApi, AShadowMapOfTheSameVersionIsNotResampledAgain) {
+    const scene::Scene s = shipped("colonnade.gltf");
+    const uint64_t versions[] = {7, 7, 8, 0, 0};
+    const HostFrame frames = renderThroughHost(
+        context(), s, {"d32"}, raymarchSettings(),
+        {.frames = 5, .perFrame = [&](volshadow::FrameInputs& in, uint32_t frame) {
+             in.shadowMap.contentVersion = versions[frame];
+         }});
+    // 7 first, 7 kept, 8 a new map, 0 (unknown) resampled every frame.
+    EXPECT_EQ(frames.resampled, (std::vector<bool>{true, false, true, true, true}));
+    const auto hasShadowPass = [](const std::vector<std::string>& passes) {
+        return std::any_of(passes.begin(), passes.end(),
+                           [](const std::string& p) { return p.rfind("host shadow", 0) == 0; });
+    };
+    EXPECT_TRUE(hasShadowPass(frames.framePasses[0]));
+    EXPECT_FALSE(hasShadowPass(frames.framePasses[1]));
+    for (size_t k = 1; k < frames.frameScatter.size(); ++k) {
+        // The kept copy is the copy: the same pixels.
+        EXPECT_EQ(compareImages(frames.frameScatter[k], frames.frameScatter[0]).maxAbs, 0.0) << k;
+    }
+    // A moved light makes the copy stale whatever the version says.
+    const HostFrame moved =
+        renderThroughHost(context(), s, {"d32"}, raymarchSettings(),
+                          {.frames = 2, .perFrame = [](volshadow::FrameInputs& in, uint32_t frame) {
+                               in.shadowMap.contentVersion = 3;
+                               in.light.position[0] += frame == 1 ? 0.25f : 0.0f;
+                           }});
+    EXPECT_EQ(moved.resampled, (std::vector<bool>{true, true}));
+}
+
+TEST_F(HostApi, TheScatterAlphaCarriesTheMinmaxStatusWhenAsked) {
+    const scene::Scene s = shipped("colonnade.gltf");
+    render::Renderer renderer(context(), s);
+    render::RenderSettings r = ownSettings(render::Aov::Scatter);
+    r.method = render::Method::Minmax;
+    const render::FrameResult own = renderer.render(r);
+    const auto statusOn = [](volshadow::FrameInputs& in) { in.output.statusInScatterAlpha = true; };
+    const HostFrame host =
+        renderThroughHost(context(), s, {"d32"}, minmaxSettings(), {.tweak = statusOn});
+    ASSERT_TRUE(own.minmax.has_value());
+    ASSERT_EQ(host.scatterAlpha.size(), own.minmax->status.size());
+    size_t same = 0;
+    size_t marched = 0;
+    for (size_t p = 0; p < host.scatterAlpha.size(); ++p) {
+        const float a = host.scatterAlpha[p];
+        ASSERT_TRUE(a == 0.0f || a == 1.0f || a == 2.0f) << "pixel " << p << ": " << a;
+        same += uint8_t(a) == own.minmax->status[p] ? 1 : 0;
+        marched += a == 0.0f ? 1 : 0;
+    }
+    std::cout << "status: " << same << " of " << host.scatterAlpha.size()
+              << " pixels as the own renderer's, " << marched << " ray-marched\n";
+    EXPECT_GT(marched, 0u);  // the colonnade's epipole is in view: some pixels are marched
+    EXPECT_EQ(same, host.scatterAlpha.size());
+    // The ray march marches every pixel; without the flag alpha is 1.
+    const HostFrame raymarched =
+        renderThroughHost(context(), s, {"d32"}, raymarchSettings(), {.tweak = statusOn});
+    const HostFrame plain = renderThroughHost(context(), s, {"d32"}, minmaxSettings());
+    EXPECT_TRUE(std::all_of(raymarched.scatterAlpha.begin(), raymarched.scatterAlpha.end(),
+                            [](float a) { return a == 0.0f; }));
+    EXPECT_TRUE(std::all_of(plain.scatterAlpha.begin(), plain.scatterAlpha.end(),
+                            [](float a) { return a == 1.0f; }));
+}
+
 /// Expects update() with one field broken to throw volshadow::Error naming that field.
 void expectFieldError(vk::Context& context, const scene::Scene& s, const std::string& field,
                       const std::function<void(volshadow::FrameInputs&)>& tweak) {
@@ -579,6 +733,9 @@ TEST_F(HostApi, BadFieldsAreRefusedByName) {
     });
     expectFieldError(context(), spot, "medium.g", [](In& in) { in.medium->g = 1.5f; });
     expectFieldError(context(), spot, "shadowMap.size", [](In& in) { in.shadowMap.size = 3; });
+    expectFieldError(context(), spot, "shadowMap.format", [](In& in) {
+        in.shadowMap.kind = volshadow::ShadowMapKind::Distance;  // the map given is D32
+    });
     expectFieldError(context(), spot, "output.format",
                      [](In& in) { in.output.format = VK_FORMAT_D32_SFLOAT; });
 }

@@ -13,4 +13,5 @@ add_custom_command(
 
 add_executable(volshadow ${volshadow_cli_sources} "${default_scene_cpp}")
 target_include_directories(volshadow PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(volshadow PRIVATE volshadow_engine CLI11::CLI11 volshadow_warnings)
+target_link_libraries(volshadow PRIVATE volshadow_engine volshadow_viewer CLI11::CLI11
+  volshadow_warnings)

@@ -14,6 +14,7 @@ RunFn addRenderCommand(CLI::App& app);
 RunFn addGraphCommand(CLI::App& app);
 RunFn addShadersCommand(CLI::App& app);
 RunFn addCompareCommand(CLI::App& app);
+RunFn addViewCommand(CLI::App& app);
 
 /// Exit codes, documented in --help and docs/cli.md.
 inline constexpr int kExitOk = 0;

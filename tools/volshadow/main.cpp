@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     const vs::cli::RunFn graph = vs::cli::addGraphCommand(app);
     const vs::cli::RunFn shaders = vs::cli::addShadersCommand(app);
     const vs::cli::RunFn compare = vs::cli::addCompareCommand(app);
+    const vs::cli::RunFn view = vs::cli::addViewCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
         }
         if (app.got_subcommand("compare")) {
             return compare();
+        }
+        if (app.got_subcommand("view")) {
+            return view();
         }
         return shaders();
     } catch (const vs::Error& e) {

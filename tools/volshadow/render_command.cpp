@@ -12,6 +12,7 @@
 #include "image/image_io.hpp"
 #include "options.hpp"
 #include "render/renderer.hpp"
+#include "viewer_options.hpp"
 
 namespace vs::cli {
 
@@ -20,6 +21,8 @@ namespace {
 struct RenderOptions {
     CommonOptions common;
     std::string output;
+    std::string script;
+    std::string framesOut;
     std::string timings;
     uint32_t repeat = 1;
     float exposure = 1.0f;
@@ -63,7 +66,36 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
     return json.dump(2) + "\n";
 }
 
+// `render --script FILE --frames-out DIR`: the viewer's frames (tools/viewer) without a window.
+int runScript(RenderOptions& o) {
+    if (!o.output.empty()) {
+        fail("-o {}: with --script the frames go to --frames-out DIR", o.output);
+    }
+    if (o.framesOut.empty() && o.timings.empty()) {
+        fail("--script {}: give --frames-out DIR (and/or --timings FILE.json) for its frames",
+             o.script);
+    }
+    if (o.repeat != 1) {
+        fail("--repeat {}: a script times every frame it plays", o.repeat);
+    }
+    viewer::RunOptions run = viewerRunOptions(o.common, o.script, o.framesOut, o.timings, "render");
+    return viewer::runHeadless(run);
+}
+
 int run(RenderOptions& o) {
+    if (!o.script.empty()) {
+        return runScript(o);
+    }
+    if (!o.framesOut.empty()) {
+        fail("--frames-out {}: goes with --script FILE (one image: -o)", o.framesOut);
+    }
+    if (o.output.empty()) {
+        // A malformed command line, as when CLI11 required -o.
+        fmt::print(stderr,
+                   "volshadow: error: render: give -o OUT.exr|OUT.png, or --script FILE with "
+                   "--frames-out DIR\n");
+        return kExitUsage;
+    }
     // Refuse an unusable output name before spending time on the frame.
     (void)imageFormatFor(o.output);
     if (!o.timings.empty() && std::filesystem::path(o.timings).extension() != ".json") {
@@ -138,18 +170,24 @@ RunFn addRenderCommand(CLI::App& app) {
     auto options = std::make_shared<RenderOptions>();
     CLI::App* command = app.add_subcommand("render", "render a scene to an image");
     addCommonOptions(*command, options->common);
-    command
-        ->add_option("-o,--output", options->output,
-                     "output image: .exr (linear float32, channels R,G,B) or .png "
-                     "(tone-mapped, sRGB)")
-        ->required();
+    command->add_option("-o,--output", options->output,
+                        "output image: .exr (linear float32, channels R,G,B) or .png "
+                        "(tone-mapped, sRGB); required unless --script");
+    command->add_option("--script", options->script,
+                        "render a camera/light path (the JSON of `volshadow view --script`) on "
+                        "the viewer's per-frame path, without a window (methods raymarch, "
+                        "minmax)");
+    command->add_option("--frames-out", options->framesOut,
+                        "with --script: write every frame into this folder as frame_NNNN.exr "
+                        "(linear) and .png");
     command
         ->add_option(flagFor("--exposure", "exposure"), options->exposure,
                      "exposure before the PNG tone curve")
         ->capture_default_str();
     command->add_option("--timings", options->timings,
                         "write per-pass GPU times of the frame as JSON (after a warm-up frame); "
-                        "--method incremental adds its CPU time");
+                        "--method incremental adds its CPU time; with --script, per-frame CPU "
+                        "and GPU ms and the passes that ran");
     command
         ->add_option("--repeat", options->repeat,
                      "with --timings: time this many frames and report the median")

@@ -15,7 +15,8 @@ namespace vs::fg::detail {
 namespace {
 
 constexpr const char* kAllowedColorFormats =
-    "R8G8B8A8_UNORM/SRGB, R16_SFLOAT, R16G16_SFLOAT, R16G16B16A16_SFLOAT, R32_SFLOAT, "
+    "R8G8B8A8_UNORM/SRGB, B8G8R8A8_UNORM/SRGB, R16_SFLOAT, R16G16_SFLOAT, R16G16B16A16_SFLOAT, "
+    "R32_SFLOAT, "
     "R32G32_SFLOAT, R32G32B32A32_SFLOAT";
 
 void checkFragmentUse(const Declarations& decl, const PassNode& pass, const Use& use,

@@ -63,11 +63,26 @@ struct LightInput {
     VkImageView projectorTexture = VK_NULL_HANDLE;
 };
 
+/// What the texels of the host's shadow map hold.
+enum class ShadowMapKind {
+    /// Depth as rasterised through viewProjection: a hardware depth format (D16, D24, D32) or
+    /// R32F/R16F holding light-space depth in [0, 1], in `convention`.
+    Depth,
+    /// R32F: the distance from the light to the first surface along the texel's central ray
+    /// (directional: along LightInput::direction from the plane at clip depth 0); 1e30 or more
+    /// where no surface is seen. What volshadow's own shadow pass writes: a map laid out with
+    /// volshadow's matrices is copied exactly, and the depth-to-distance step, whose precision
+    /// depends on the near plane, is skipped.
+    Distance,
+};
+
 /// The light's shadow map as the host rendered it.
 struct ShadowMapInput {
     /// false: nothing casts shadows into the volume; no map is bound and none is read.
     bool present = true;
-    /// HardwareDepth formats as for DepthInput, or R32F holding light-space depth in [0, 1].
+    ShadowMapKind kind = ShadowMapKind::Depth;
+    /// Depth: HardwareDepth formats as for DepthInput, or R32F/R16F holding depth in [0, 1].
+    /// Distance: R32F.
     VkFormat format = VK_FORMAT_D32_SFLOAT;
     uint32_t size = 0;  ///< side of the square map (of each face of a point light's six)
     DepthConvention convention = DepthConvention::Standard;
@@ -78,6 +93,11 @@ struct ShadowMapInput {
     std::array<Mat4, 6> viewProjection{};
     /// As DepthInput::layout.
     VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    /// 0: the map may have changed every frame, and each frame resamples it into volshadow's
+    /// layout. Otherwise a number the host changes whenever it re-renders the map: a frame
+    /// slot whose copy was made from this version, with the same light and the same fields
+    /// above, keeps its copy and skips the resample (FrameReport::shadowMapResampled).
+    uint64_t contentVersion = 0;
 };
 
 struct MediumInput {
@@ -105,6 +125,10 @@ struct OutputDesc {
     /// Images: the layout the images are left in, written by the colour-attachment stage.
     /// CompositeIntoColor: the target is handed over and left in COLOR_ATTACHMENT_OPTIMAL.
     VkImageLayout finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    /// Images: the scatter image's alpha says how each pixel was computed, for a debug view:
+    /// 1 traversed by min-max, 2 the traversal reached minmax.maxIterations and a march
+    /// finished it, 0 ray-marched (near the epipole, or Method::Raymarch). false: alpha is 1.
+    bool statusInScatterAlpha = false;
 };
 
 /// Everything one frame depends on. Only what changed since the frame slot last ran is redone.

@@ -39,7 +39,9 @@ struct FrameReport {
     uint32_t svdTerms = 0;            ///< min-max, point and spot lights
     double svdResidual = 0.0;         ///< largest relative residual of the SVD tables
     bool tablesRecomputed = false;    ///< the SVD tables' inputs changed
-    double updateCpuMs = 0.0;         ///< CPU time of update()
+    /// The host's shadow map was resampled into the slot's copy (ShadowMapInput::contentVersion).
+    bool shadowMapResampled = false;
+    double updateCpuMs = 0.0;  ///< CPU time of update()
 };
 
 class Volumetrics {

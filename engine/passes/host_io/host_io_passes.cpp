@@ -119,7 +119,7 @@ vk::GraphicsPipelineDesc outputPipeline(const char* shader, std::vector<VkFormat
 void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
                        fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
                        fg::ImageHandle scatterTarget, fg::ImageHandle transmittanceTarget,
-                       VkFormat format, bool flipRows) {
+                       VkFormat format, bool flipRows, ScatterAlpha alpha) {
     graph.addPass("host output", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
         if (!scatter.valid()) {
             // No medium: nothing scatters and nothing is attenuated; the clears are the output.
@@ -132,7 +132,8 @@ void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
         b.read(surfaceDistance, fg::access::kSampledFragment);
         (void)b.writeColor(scatterTarget, 0);
         (void)b.writeColor(transmittanceTarget, 1);
-        const HostOutputParams params{glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f)};
+        const HostOutputParams params{
+            glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, float(static_cast<int>(alpha)), 0.0f)};
         return [&resources, scatter, surfaceDistance, format, params](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline = resources.pipelines.graphics(
                 outputPipeline("host/host_output.frag", {format, format}, vk::Blend::None));

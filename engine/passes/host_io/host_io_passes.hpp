@@ -29,12 +29,12 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                                     fg::ImageHandle hostShadow, const fg::Access& hostUse,
                                     bool layered, VkBuffer uniforms, fg::ImageHandle target = {});
 
-/// Writes the host's scatter and transmittance images (format `format`); without `scatter`
-/// (no medium) it clears them to 0 and 1.
+/// Writes the host's scatter and transmittance images (format `format`), the scatter's alpha
+/// as `alpha` says; without `scatter` (no medium) it clears them to 0 and 1.
 void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
                        fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
                        fg::ImageHandle scatterTarget, fg::ImageHandle transmittanceTarget,
-                       VkFormat format, bool flipRows);
+                       VkFormat format, bool flipRows, ScatterAlpha alpha = ScatterAlpha::One);
 
 /// Blends the medium into the host's colour target (format `format`, holding the surface).
 void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,

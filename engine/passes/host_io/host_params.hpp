@@ -17,7 +17,7 @@ enum class HostDepthKind { Hardware = 0, EyeDistance = 1, ViewDepth = 2 };
 struct HostShadowParams {
     glm::mat4 viewProjection[6];
     glm::mat4 inverseViewProjection[6];
-    glm::vec4 params;  ///< layers, the no-occluder depth, orthographic, unused
+    glm::vec4 params;  ///< layers, the no-occluder depth, orthographic, distance texels
 };
 static_assert(sizeof(HostShadowParams) == 12 * 64 + 16, "must match shaders/host/host_params.glsl");
 
@@ -27,8 +27,15 @@ struct HostFaceParams {
 };
 static_assert(sizeof(HostFaceParams) == 4 * 16, "must match shaders/host/host_params.glsl");
 
+/// What the scatter output's alpha holds (HostOutputParams::mode.z).
+enum class ScatterAlpha {
+    One = 0,
+    Status = 1,   ///< the min-max scatter pass's: 1 traversed, 2 bound hit, 0 ray-marched
+    Marched = 2,  ///< 0: every pixel ray-marched (Method::Raymarch)
+};
+
 struct HostOutputParams {
-    glm::vec4 mode;  ///< flip rows, transmittance draw
+    glm::vec4 mode;  ///< flip rows, transmittance draw, ScatterAlpha, unused
 };
 static_assert(sizeof(HostOutputParams) == 16, "must match shaders/host/host_params.glsl");
 
