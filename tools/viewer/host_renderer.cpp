@@ -412,6 +412,7 @@ FrameReport HostRenderer::record(VkCommandBuffer cmd, uint32_t slotIndex, const 
         report.graphRebuilt = true;
     }
     s.graph->rebindImport(s.target, target.image);
+    rebindPersistent(*s.graph, s.plan);
     s.overlay = extras.overlay;
     s.readBack = extras.readBack;
     s.readWidth = w;

@@ -40,9 +40,10 @@ const char* roleName(ResourceRole role) {
 std::string planShape(const volshadow::FramePlan& plan) {
     std::string shape;
     for (const volshadow::ResourceDescription& r : plan.resources) {
-        shape += fmt::format("{} {} {} {}x{}x{}x{} {} {};", r.name, roleName(r.role), int(r.format),
-                             r.width, r.height, r.layers, r.mipLevels, r.usage,
-                             reinterpret_cast<uintptr_t>(r.image));
+        shape += fmt::format("{} {} {} {}x{}x{}x{} {} {}:{}:{} {}:{}:{};", r.name, roleName(r.role),
+                             int(r.format), r.width, r.height, r.layers, r.mipLevels, r.usage,
+                             r.initial.stage, r.initial.access, int(r.initial.layout),
+                             r.final.stage, r.final.access, int(r.final.layout));
     }
     for (const volshadow::PassDescription& p : plan.passes) {
         shape += fmt::format("|{} {}", p.name, int(p.form));
@@ -85,6 +86,7 @@ void addPlanPasses(fg::FrameGraph& graph, PlanFrame& frame,
                    std::map<std::string, fg::ImageHandle>& hostHandles) {
     const volshadow::FramePlan& plan = frame.plan;
     std::vector<fg::ImageHandle> handles(plan.resources.size());
+    frame.persistentImports.assign(plan.resources.size(), {});
     for (size_t i = 0; i < plan.resources.size(); ++i) {
         const volshadow::ResourceDescription& r = plan.resources[i];
         if (r.role == ResourceRole::Input || r.role == ResourceRole::Output) {
@@ -112,6 +114,9 @@ void addPlanPasses(fg::FrameGraph& graph, PlanFrame& frame,
                        : fg::access::kNone;
         handles[i] =
             graph.importImage(fmt::format("volshadow {}", r.name), physical, initial, final);
+        if (persistent) {
+            frame.persistentImports[i] = handles[i];
+        }
     }
     for (size_t p = 0; p < plan.passes.size(); ++p) {
         const volshadow::PassDescription& pass = plan.passes[p];
@@ -137,6 +142,16 @@ void addPlanPasses(fg::FrameGraph& graph, PlanFrame& frame,
         const volshadow::ResourceDescription& r = plan.resources[i];
         if (r.role == ResourceRole::Input || r.role == ResourceRole::Output) {
             hostHandles[r.name] = handles[i];
+        }
+    }
+}
+
+void rebindPersistent(fg::FrameGraph& graph, const PlanFrame& frame) {
+    for (size_t i = 0; i < frame.persistentImports.size(); ++i) {
+        if (frame.persistentImports[i].valid()) {
+            const volshadow::ImageBinding& b = frame.bindings[i];
+            graph.rebindImport(frame.persistentImports[i],
+                               {b.image, b.view, descOf(frame.plan.resources[i]), {}});
         }
     }
 }

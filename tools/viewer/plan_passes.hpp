@@ -22,10 +22,13 @@ struct PlanFrame {
     volshadow::FramePlan plan;
     std::vector<volshadow::ImageBinding> bindings;
     fg::TransientPool intermediates;
+    /// The graph's imports of the plan's persistent images, by resource index (invalid for
+    /// the others): volshadow may make these anew from frame to frame (its tables).
+    std::vector<fg::ImageHandle> persistentImports;
 };
 
-/// The plan's resources and passes in words (names, formats, sizes, uses, persistent images):
-/// equal for two plans whose passes one compiled graph can run.
+/// The plan's resources and passes in words (names, roles, formats, sizes, uses): equal for
+/// two plans whose passes one compiled graph can run (after rebindPersistent()).
 std::string planShape(const volshadow::FramePlan& plan);
 
 /// Binds `frame.plan`'s resources: the host's images by name from `hostImages` ("host-depth",
@@ -37,5 +40,9 @@ void bindPlan(PlanFrame& frame, const std::map<std::string, fg::PhysicalImage>& 
 /// to the versions the passes leave. bindPlan() must have run on `frame`.
 void addPlanPasses(fg::FrameGraph& graph, PlanFrame& frame,
                    std::map<std::string, fg::ImageHandle>& hostHandles);
+
+/// Puts this frame's persistent images behind a graph built for an earlier plan of the same
+/// shape.
+void rebindPersistent(fg::FrameGraph& graph, const PlanFrame& frame);
 
 }  // namespace vs::viewer
