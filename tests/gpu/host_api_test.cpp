@@ -489,9 +489,9 @@ scene::Scene shipped(const char* name) {
 
 class HostApi : public GpuTest {};
 
-// A distance map in volshadow's layout against volshadow's renderer (which samples the same
-// map): to be measured.
-constexpr double kDistanceMapBound = 1e-4;
+// A distance map in volshadow's layout with eye-distance depth against volshadow's renderer:
+// 2.9e-5 rel. L1 measured (canopy), 3x headroom.
+constexpr double kDistanceMapBound = 9e-5;
 
 TEST_F(HostApi, StandardD32MatchesTheOwnRendererOnEveryLight) {
     for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
@@ -613,7 +613,7 @@ TEST_F(HostApi, MinmaxThroughTheHostMatchesTheOwnRenderer) {
     }
 }
 
-TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutIsCopiedExactly) {
+TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutAddsNoError) {
     for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
         const scene::Scene s = shipped(name);
         render::Renderer renderer(context(), s);
@@ -631,6 +631,10 @@ TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutIsCopiedExactly) {
         const ImageDiff viaDepth = compareImages(depth.scatter, own);
         std::cout << name << ": distance map vs own scatter rel L1 " << diff.relativeL1 << " max "
                   << diff.maxAbs << " (a D32 map: rel L1 " << viaDepth.relativeL1 << ")\n";
+        // What is left is the camera path's (the same with a D32 map, 1.9e-5 and 2.9e-5 on
+        // colonnade and canopy): the copy adds nothing, where the D32 map's depth-to-distance
+        // step does (window_room: 4.3e-5 with it, 1.4e-5 without).
+        EXPECT_LE(diff.relativeL1, viaDepth.relativeL1 * (1.0 + 1e-6)) << name;
         EXPECT_LT(diff.relativeL1, kDistanceMapBound) << name;
     }
 }
@@ -666,27 +670,35 @@ TEST_F(HostApi, AShadowMapOfTheSameVersionIsNotResampledAgain) {
 }
 
 TEST_F(HostApi, TheScatterAlphaCarriesTheMinmaxStatusWhenAsked) {
-    const scene::Scene s = shipped("colonnade.gltf");
+    // The window room's light is in view (pixels near it are marched), and a low traversal
+    // bound makes some traversals reach it.
+    const scene::Scene s = shipped("window_room.gltf");
+    constexpr uint32_t kIterations = 24;
     render::Renderer renderer(context(), s);
     render::RenderSettings r = ownSettings(render::Aov::Scatter);
     r.method = render::Method::Minmax;
+    r.minmax.maxIterations = kIterations;
     const render::FrameResult own = renderer.render(r);
+    volshadow::Settings minmax = minmaxSettings();
+    minmax.minmax.maxIterations = kIterations;
     const auto statusOn = [](volshadow::FrameInputs& in) { in.output.statusInScatterAlpha = true; };
-    const HostFrame host =
-        renderThroughHost(context(), s, {"d32"}, minmaxSettings(), {.tweak = statusOn});
+    const HostFrame host = renderThroughHost(context(), s, {"d32"}, minmax, {.tweak = statusOn});
     ASSERT_TRUE(own.minmax.has_value());
     ASSERT_EQ(host.scatterAlpha.size(), own.minmax->status.size());
     size_t same = 0;
-    size_t marched = 0;
+    size_t counts[3] = {0, 0, 0};
     for (size_t p = 0; p < host.scatterAlpha.size(); ++p) {
         const float a = host.scatterAlpha[p];
         ASSERT_TRUE(a == 0.0f || a == 1.0f || a == 2.0f) << "pixel " << p << ": " << a;
         same += uint8_t(a) == own.minmax->status[p] ? 1 : 0;
-        marched += a == 0.0f ? 1 : 0;
+        ++counts[size_t(a)];
     }
     std::cout << "status: " << same << " of " << host.scatterAlpha.size()
-              << " pixels as the own renderer's, " << marched << " ray-marched\n";
-    EXPECT_GT(marched, 0u);  // the colonnade's epipole is in view: some pixels are marched
+              << " pixels as the own renderer's; marched " << counts[0] << ", traversed "
+              << counts[1] << ", bound hit " << counts[2] << "\n";
+    EXPECT_GT(counts[0], 0u);
+    EXPECT_GT(counts[1], 0u);
+    EXPECT_GT(counts[2], 0u);
     EXPECT_EQ(same, host.scatterAlpha.size());
     // The ray march marches every pixel; without the flag alpha is 1.
     const HostFrame raymarched =

@@ -37,9 +37,10 @@ rc=$?
 if [ "$rc" -eq 1 ] && grep -q "no display" <<<"$out"; then ok "no display: exit 1, says so"; else
     fail "no display: exit $rc"; echo "$out" | tail -3; fi
 
-# One scene's run: SCENE METHOD EXTRA_FLAGS...
-# Frames: 0 at camera A (160x120), 1 half way to B (camera only), 2 at B, 3 at B after a resize
-# to 192x128, 4 with the overlay shown.
+# One scene's run: SCENE METHOD A A_TARGET B B_TARGET EXTRA_FLAGS...
+# Frames: 0 at camera A (128x96), 1 at B (the camera alone moved), 2 at B after a resize to
+# 160x120, 3 and 4 with the overlay shown (Dear ImGui lays a new window out on its first frame
+# and draws it from the second).
 run_scene() {
     local name=$1 method=$2 a=$3 at=$4 b=$5 bt=$6
     shift 6
@@ -47,11 +48,11 @@ run_scene() {
     mkdir -p "$dir"
     cat >"$dir/path.json" <<JSON
 {"frames": 5,
- "keys": [{"frame": 0, "camera": {"position": [$a], "target": [$at]}, "size": [160, 120],
+ "keys": [{"frame": 0, "camera": {"position": [$a], "target": [$at]}, "size": [128, 96],
            "overlay": false},
-          {"frame": 2, "camera": {"position": [$b], "target": [$bt]}},
-          {"frame": 3, "size": [192, 128]},
-          {"frame": 4, "overlay": true}]}
+          {"frame": 1, "camera": {"position": [$b], "target": [$bt]}},
+          {"frame": 2, "size": [160, 120]},
+          {"frame": 3, "overlay": true}]}
 JSON
     local flags=(--method "$method" --validate "$@")
     check
@@ -71,16 +72,16 @@ JSON
     fi
     # The swapchain's frames are the offscreen path's to the code: one display pass, one
     # format of codes.
-    for f in 0000 0002 0003; do
+    for f in 0000 0001 0002; do
         expect_below "$name: frame $f, swapchain = render --script (max abs)" \
             "$(max_abs "$dir/view/frame_$f.png" "$dir/headless/frame_$f.png")" 0
     done
     # volshadow's own renderer at the same camera and size.
-    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 160x120 \
+    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 128x96 \
         --camera-position "$a" --camera-target "$at" -o "$dir/ref_a.png" >/dev/null 2>&1
-    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 160x120 \
+    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 128x96 \
         --camera-position "$a" --camera-target "$at" -o "$dir/ref_a.exr" >/dev/null 2>&1
-    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 192x128 \
+    "$bin" render "$src/scenes/$name.gltf" "${flags[@]}" --size 160x120 \
         --camera-position "$b" --camera-target "$bt" -o "$dir/ref_b.png" >/dev/null 2>&1
     # Bounds: see docs/viewer.md, "How the viewer is tested" (measured, with headroom).
     expect_below "$name: frame 0 vs render (PNG codes, rel. L1)" \
@@ -89,8 +90,10 @@ JSON
         "$(max_abs "$dir/view/frame_0000.png" "$dir/ref_a.png")" "$PNG_MAX"
     expect_below "$name: frame 0 vs render (linear EXR, rel. L1)" \
         "$(rel_l1 "$dir/view/frame_0000.exr" "$dir/ref_a.exr")" "$EXR_L1"
-    expect_below "$name: frame 3 after the resize vs render at 192x128 (rel. L1)" \
-        "$(rel_l1 "$dir/view/frame_0003.png" "$dir/ref_b.png")" "$PNG_L1"
+    expect_below "$name: frame 2 after the resize vs render at 160x120 (rel. L1)" \
+        "$(rel_l1 "$dir/view/frame_0002.png" "$dir/ref_b.png")" "$PNG_L1"
+    expect_below "$name: frame 2 after the resize vs render at 160x120 (max abs)" \
+        "$(max_abs "$dir/view/frame_0002.png" "$dir/ref_b.png")" "$PNG_MAX"
     # The timings: a camera-only frame redid no shadow map, and the resize was seen.
     check
     if node -e '
@@ -98,15 +101,21 @@ JSON
         const f = t.frames;
         const bad = [];
         if (f.length !== 5) bad.push(`${f.length} frames`);
-        if (f[3].width !== 192 || f[3].height !== 128) bad.push(`frame 3 is ${f[3].width}x${f[3].height}`);
+        if (f[0].width !== 128 || f[0].height !== 96) bad.push(`frame 0 is ${f[0].width}x${f[0].height}`);
+        if (f[2].width !== 160 || f[2].height !== 120) bad.push(`frame 2 is ${f[2].width}x${f[2].height}`);
         if (JSON.stringify(f[1].changed) !== "[\"camera\"]") bad.push(`frame 1 changed ${f[1].changed}`);
-        for (const k of [1, 2]) {
-            if (f[k].shadow_map_rendered || f[k].shadow_map_resampled) bad.push(`frame ${k} redid the shadow map`);
-            if (f[k].passes_run.some(p => p.startsWith("shadow-map") || p.startsWith("host shadow")))
-                bad.push(`frame ${k} ran ${f[k].passes_run}`);
+        if (!f[0].shadow_map_rendered) bad.push("frame 0 drew no shadow map");
+        for (const k of [1, 2, 3, 4]) {
+            if (f[k].shadow_map_rendered || f[k].passes_run.some(p => p.startsWith("shadow-map")))
+                bad.push(`frame ${k} drew the shadow map: ${f[k].passes_run}`);
             if (!(f[k].gpu_ms > 0)) bad.push(`frame ${k} has no GPU time`);
         }
-        if (!f[0].shadow_map_rendered) bad.push("frame 0 drew no shadow map");
+        // Frame 1 is slot 1'"'"'s first: its copy of the map is made once; slot 0 keeps its own.
+        for (const k of [2, 3, 4]) {
+            if (f[k].shadow_map_resampled || f[k].passes_run.some(p => p.startsWith("host shadow")))
+                bad.push(`frame ${k} resampled the shadow map: ${f[k].passes_run}`);
+        }
+        if (!f[4].passes_run.includes("overlay")) bad.push("frame 4 drew no overlay");
         if (bad.length) { console.log(bad.join("; ")); process.exit(1); }' "$dir/view.json"; then
         ok "$name: timings: camera-only frames ran only view-dependent passes; resize seen"
     else
@@ -114,15 +123,18 @@ JSON
     fi
 }
 
-# Bounds (docs/viewer.md): measured on lavapipe with headroom.
-PNG_L1=${PNG_L1:-2e-3}
-PNG_MAX=${PNG_MAX:-0.02}
-EXR_L1=${EXR_L1:-1e-3}
+# Bounds (docs/viewer.md, "How the viewer is tested"). The PNGs were equal code for code
+# (rel. L1 0): volshadow's camera rebuilt from float matrices may still move a value across a
+# code boundary, so one code (1/255) anywhere and 1e-4 rel. L1. The linear EXRs differ by
+# 1.5e-7 (colonnade) and 8.6e-8 (window room) rel. L1: 1e-6, 6x headroom.
+PNG_L1=${PNG_L1:-1e-4}
+PNG_MAX=${PNG_MAX:-0.0039216}
+EXR_L1=${EXR_L1:-1e-6}
 
 run_scene colonnade minmax "-1.5,1.7,9.5" "0.3,1.9,0" "1.5,2.2,9" "0.3,1.9,0" \
-    --shadow-size 256 --slices 256 --columns 256
+    --shadow-size 256 --slices 128 --columns 128
 run_scene window_room raymarch "-1.2,1.5,3.3" "0,1.7,-4" "-0.6,1.4,3.1" "0,1.7,-4" \
-    --shadow-size 128 --steps 64
+    --shadow-size 128 --steps 48
 
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

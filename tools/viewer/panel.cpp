@@ -89,14 +89,15 @@ void cameraControls(ViewState& state, CameraControl& camera) {
     }
     if (ImGui::Button("reset (R)")) {
         camera.reset();
+        state.camera = camera.camera();
     }
-    const glm::dvec3 p = camera.camera().position;
+    const glm::dvec3 p = state.camera.position;
     ImGui::Text("at %.3g, %.3g, %.3g", p.x, p.y, p.z);
-    scene::Camera placed = camera.camera();
+    scene::Camera placed = state.camera;
     if (editDouble("yfov", placed.yfov, 0.1f, 2.5f)) {
         camera.place(placed);
+        state.camera = camera.camera();
     }
-    state.camera = camera.camera();
 }
 
 void lightControls(scene::Light& light) {
