@@ -54,13 +54,14 @@ void timings(const FrameLog& log, const std::string& device) {
         interval += it->intervalMs;
     }
     const double fps = interval > 0.0 ? 1000.0 * double(counted) / interval : 0.0;
-    ImGui::Text("%ux%u  %.1f fps  CPU %.2f ms/frame (volumetrics update %.2f, graph %.2f)",
-                last.width, last.height, fps, last.cpuMs, last.report.updateMs,
+    ImGui::Text("%ux%u, %.1f fps, CPU %.2f ms a frame", last.width, last.height, fps, last.cpuMs);
+    ImGui::Text("  Volumetrics::update %.2f, plan/graph/record %.2f", last.report.updateMs,
                 last.report.graphMs);
     const FrameReport& r = last.report;
-    ImGui::Text("redid: shadow map %s, volshadow's copy %s, tables %s, graph %s",
-                r.shadowRendered ? "drawn" : "kept", r.shadowResampled ? "resampled" : "kept",
-                r.tablesRecomputed ? "recomputed" : "kept", r.graphRebuilt ? "rebuilt" : "kept");
+    ImGui::Text("shadow map %s, volshadow's copy %s,", r.shadowRendered ? "drawn" : "kept",
+                r.shadowResampled ? "resampled" : "kept");
+    ImGui::Text("SVD tables %s, frame graph %s", r.tablesRecomputed ? "recomputed" : "kept",
+                r.graphRebuilt ? "rebuilt" : "kept");
     if (r.svdTerms > 0) {
         ImGui::Text("SVD: %u terms, residual %.3g", r.svdTerms, r.svdResidual);
     }
@@ -68,9 +69,11 @@ void timings(const FrameLog& log, const std::string& device) {
     if (timed == nullptr) {
         return;
     }
-    ImGui::Text("GPU %.2f ms (frame %llu, passes that ran)", timed->gpuMs(),
+    ImGui::Text("GPU %.2f ms (frame %llu), the passes that ran:", timed->gpuMs(),
                 static_cast<unsigned long long>(timed->frame));
-    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_SizingStretchProp)) {
+    const float rows = float(std::min<size_t>(timed->gpu.size(), 9));
+    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
+                          ImVec2(0, rows * ImGui::GetTextLineHeightWithSpacing()))) {
         for (const vk::PassTime& pass : timed->gpu) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
@@ -196,7 +199,7 @@ PanelActions drawPanel(ViewState& state, CameraControl& camera, const scene::Med
                        const std::string& lastSaved) {
     PanelActions actions;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(430, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(400, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("volshadow (H hides)");
     timings(log, device);
     if (!error.empty()) {
