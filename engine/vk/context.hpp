@@ -40,6 +40,10 @@ struct ContextOptions {
     /// outlives the context also holds what the layer reports while the context is destroyed
     /// (objects never destroyed), which the context's own log cannot be read for.
     ValidationLog* log = nullptr;
+    /// Enabled besides volshadow's own: a windowed tool's surface extensions (instance) and
+    /// VK_KHR_swapchain (device).
+    std::vector<const char*> instanceExtensions;
+    std::vector<const char*> deviceExtensions;
 };
 
 /// A host engine's Vulkan objects. The host keeps owning them; `enabled` is what it enabled at
@@ -75,6 +79,8 @@ public:
     bool validationEnabled() const { return validate_; }
     /// Whether the instance and device are the host's (HostDevice) rather than volshadow's.
     bool hostOwned() const { return hostOwned_; }
+    /// The device extensions enabled at vkCreateDevice (volshadow's own device).
+    std::span<const char* const> enabledDeviceExtensions() const { return deviceExtensions_; }
     /// Host allocation callbacks for every object created on this device (null: the driver's).
     const VkAllocationCallbacks* allocator() const { return allocator_; }
     const ValidationLog& validationLog() const { return *log_; }
@@ -91,9 +97,9 @@ public:
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
 private:
-    void createInstance();
+    void createInstance(const std::vector<const char*>& extraExtensions);
     void pickPhysicalDevice(const std::string& wanted);
-    void createDevice();
+    void createDevice(const std::vector<const char*>& extraExtensions);
     void loadDeviceFunctions();
     void release();
 
@@ -102,6 +108,7 @@ private:
     const VkAllocationCallbacks* allocator_ = nullptr;
     ValidationLog ownLog_;
     ValidationLog* log_ = &ownLog_;  ///< ContextOptions::log or ownLog_
+    std::vector<const char*> deviceExtensions_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
