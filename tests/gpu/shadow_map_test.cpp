@@ -13,12 +13,13 @@
 #include "support/test_scenes.hpp"
 #include "vk/pipeline_library.hpp"
 
-namespace vs::scene {
-// gtest prints the parameter by its name, found next to the type.
+namespace volshadow {
+// gtest prints the parameter by its name, found next to the type (scene::LightType is the
+// public volshadow::LightType).
 void PrintTo(LightType type, std::ostream* os) {
     *os << toString(type);
 }
-}  // namespace vs::scene
+}  // namespace volshadow
 
 namespace vs::test {
 namespace {
