@@ -207,11 +207,13 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
                               .scene = slot.volume,
                               .shadowed = light.shadowed,
                               .lightTexture = inputs.light.projectorTexture});
-    slot.minmax.reset();
     const bool minmaxMethod = inputs.settings.method == volshadow::Method::Minmax;
-    if (minmaxMethod && medium) {
-        slot.minmax =
-            passes::prepareMinmax(context_, slot.volume, width, height, inputs.settings.minmax);
+    slot.minmaxFrame = minmaxMethod && medium;
+    if (slot.minmaxFrame) {
+        if (!slot.minmax) {
+            slot.minmax = std::make_unique<passes::MinmaxState>(context_);
+        }
+        slot.minmax->prepare(slot.volume, width, height, inputs.settings.minmax, tables_);
     }
 
     // The graph of the frame, on placeholders for the host's images: record() and plan()
@@ -268,12 +270,13 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
     }
     fg::ImageHandle scatter;
     if (medium) {
-        const effect::VolumetricsInputs volumetrics{.width = width,
-                                                    .height = height,
-                                                    .form = inputs.settings.path,
-                                                    .surfaceDistance = surface,
-                                                    .shadowMap = shadowMap,
-                                                    .minmax = slot.minmax.get()};
+        const effect::VolumetricsInputs volumetrics{
+            .width = width,
+            .height = height,
+            .form = inputs.settings.path,
+            .surfaceDistance = surface,
+            .shadowMap = shadowMap,
+            .minmax = slot.minmaxFrame ? slot.minmax.get() : nullptr};
         scatter = effect::addVolumetrics(graph, *slot.resources, volumetrics);
     }
     const fg::ImageDesc outputDesc{
@@ -302,10 +305,14 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
     slot.report = {};
     slot.report.passes = graph.orderedPasses();
     slot.report.shadowMapResampled = shadowResampled;
-    if (slot.minmax && slot.minmax->tables) {
-        slot.report.svdTerms = slot.minmax->tables->terms;
-        slot.report.svdResidual = slot.minmax->tables->maxResidual;
-        slot.report.tablesRecomputed = true;
+    if (slot.minmaxFrame) {
+        const passes::MinmaxCpuFrame& frame = slot.minmax->frame();
+        if (const minmax::ScatteringTables* tables = frame.tables()) {
+            slot.report.svdTerms = tables->terms;
+            slot.report.svdResidual = tables->maxResidual;
+            slot.report.tablesRecomputed = frame.tablesComputed;
+            slot.report.tablesUploaded = slot.minmax->uploadPending();
+        }
     }
     slot.report.updateCpuMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

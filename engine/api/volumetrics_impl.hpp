@@ -48,8 +48,9 @@ public:
         fg::TransientPool pool;
         scene::Scene volume;  ///< the camera, light and medium of the slot's frame
         std::unique_ptr<passes::PassResources> resources;
-        std::unique_ptr<passes::MinmaxFrameState> minmax;
-        std::unique_ptr<vk::Image> shadowMap;  ///< volshadow's layout, persistent
+        std::unique_ptr<passes::MinmaxState> minmax;  ///< made by the first min-max frame
+        bool minmaxFrame = false;                     ///< the slot's frame is a min-max frame
+        std::unique_ptr<vk::Image> shadowMap;         ///< volshadow's layout, persistent
         /// What `shadowMap` was last resampled from, while its copy holds (contentVersion != 0).
         std::optional<volshadow::FrameInputs> shadowSource;
         std::unique_ptr<fg::FrameGraph> graph;
@@ -66,6 +67,7 @@ private:
     vk::PipelineLibrary pipelines_;
     vk::Sampler nearest_;
     vk::Sampler linear_;
+    passes::TableCache tables_;  ///< shared by the slots: CPU data only
     std::vector<std::unique_ptr<Slot>> slots_;
 };
 

@@ -10,6 +10,8 @@ const char* toString(PassForm form) {
             return "fragment";
         case PassForm::Compute:
             return "compute";
+        case PassForm::Transfer:
+            return "transfer";
     }
     return "unknown";
 }

@@ -18,8 +18,9 @@ struct VolumetricsInputs {
     fg::PassForm form = fg::PassForm::Fragment;
     fg::ImageHandle surfaceDistance;  ///< R32F eye-to-surface distance, 0 = no surface
     fg::ImageHandle shadowMap;        ///< invalid when nothing casts shadows
-    /// The min-max method's frame (passes::prepareMinmax); null: brute-force ray marching.
-    const passes::MinmaxFrameState* minmax = nullptr;
+    /// The min-max method's state, prepared for this frame (passes::MinmaxState::prepare);
+    /// null: brute-force ray marching.
+    const passes::MinmaxState* minmax = nullptr;
 };
 
 /// Adds the scattering passes; returns the in-scattered radiance (RGBA32F). Writes into

@@ -49,7 +49,8 @@ void VulkanBackend::barriers(std::span<const ImageBarrier> barriers,
 
 void VulkanBackend::beginPass(const std::string& name, PassForm form) {
     if (timer_ != nullptr) {
-        timer_->begin(cmd_, name, form == PassForm::Compute);
+        // A lone dispatch or copy between timestamps reads near zero on lavapipe without a barrier.
+        timer_->begin(cmd_, name, form != PassForm::Fragment);
     }
 }
 

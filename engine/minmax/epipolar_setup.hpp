@@ -121,6 +121,13 @@ Real nearestRow(const EpipolarFrame<Real>& f, Real rowCoord) {
     return std::clamp(r, Real(0), f.slices - Real(1));
 }
 
+/// Where a ray at angle beta from l ends after distance d: its gamma (the angle at the light
+/// between the eye and the end point), or for a directional light its h = d sin beta.
+template <typename Real>
+Real rayEnd(const EpipolarFrame<Real>& f, Real sinBeta, Real cosBeta, Real d) {
+    return f.directional ? d * sinBeta : std::atan2(d * sinBeta, f.lightDistance - d * cosBeta);
+}
+
 template <typename Real>
 PixelCoordinates<Real> pixelCoordinates(const EpipolarFrame<Real>& f, const glm::vec<3, Real>& v,
                                         Real d) {
@@ -130,8 +137,7 @@ PixelCoordinates<Real> pixelCoordinates(const EpipolarFrame<Real>& f, const glm:
     p.beta = std::atan2(p.sinBeta, p.cosBeta);
     p.alpha = std::atan2(glm::dot(v, f.u2), glm::dot(v, f.u1));
     p.row = rowCoordinate(f, p.alpha);
-    p.end =
-        f.directional ? d * p.sinBeta : std::atan2(d * p.sinBeta, f.lightDistance - d * p.cosBeta);
+    p.end = rayEnd(f, p.sinBeta, p.cosBeta, d);
     return p;
 }
 

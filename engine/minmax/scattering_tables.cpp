@@ -127,47 +127,75 @@ bool sharesOneKernel(const scene::Scene& scene) {
     return st.x == st.y && st.y == st.z;
 }
 
-ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
-                                      const MinmaxSettings& settings) {
+TableInputs tableInputs(const scene::Scene& scene, const EpipolarSetup& setup,
+                        const MinmaxSettings& settings) {
     validateMinmaxSettings(settings);
     if (setup.directional) {
         fail("makeScatteringTables: a directional light has no scattering tables");
     }
     const scene::Medium medium = scene.medium.value_or(scene::Medium{});
-    ScatteringTables t;
-    const uint32_t autoGrid = svdGridForPhase(medium.g);
-    t.gridBeta = settings.gridBeta == 0 ? autoGrid : settings.gridBeta;
-    t.gridGamma = settings.gridGamma == 0 ? autoGrid : settings.gridGamma;
-    t.betaTableSize = settings.betaTableSize;
-    t.columns = setup.columns;
-    t.gammaMax = setup.columnMax;
-    t.columnWidth = setup.columnWidth;
     // Pixels closer to the epipole (or anti-epipole) than epipoleAngle are ray-marched, so
     // the tables need only the beta range of the traversed pixels.
-    t.betaStart = std::max(setup.betaMin, setup.epipoleAngle);
-    t.betaEnd = std::min(setup.betaMax, reference::kPi - setup.epipoleAngle);
-    if (!(t.betaEnd > t.betaStart)) {
-        t.betaStart = setup.betaMin;
-        t.betaEnd = std::max(setup.betaMax, setup.betaMin + 1e-6);
+    double betaStart = std::max(setup.betaMin, setup.epipoleAngle);
+    double betaEnd = std::min(setup.betaMax, reference::kPi - setup.epipoleAngle);
+    if (!(betaEnd > betaStart)) {
+        betaStart = setup.betaMin;
+        betaEnd = std::max(setup.betaMax, setup.betaMin + 1e-6);
     }
+    return TableInputs{.sigmaS = medium.sigmaS,
+                       .sigmaA = medium.sigmaA,
+                       .g = medium.g,
+                       .intensity = scene.light.intensity,
+                       .lightDistance = setup.lightDistance,
+                       .betaStart = betaStart,
+                       .betaEnd = betaEnd,
+                       .columnMax = setup.columnMax,
+                       .columnWidth = setup.columnWidth,
+                       .farDistanceMax = setup.farDistanceMax,
+                       .columns = setup.columns,
+                       .gridBeta = settings.gridBeta,
+                       .gridGamma = settings.gridGamma,
+                       .betaTableSize = settings.betaTableSize,
+                       .terms = settings.terms,
+                       .automaticTermsCap = settings.automaticTermsCap,
+                       .errorTarget = settings.errorTarget};
+}
+
+ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
+                                      const MinmaxSettings& settings) {
+    return makeScatteringTables(tableInputs(scene, setup, settings));
+}
+
+ScatteringTables makeScatteringTables(const TableInputs& in) {
+    ScatteringTables t;
+    const uint32_t autoGrid = svdGridForPhase(in.g);
+    t.gridBeta = in.gridBeta == 0 ? autoGrid : in.gridBeta;
+    t.gridGamma = in.gridGamma == 0 ? autoGrid : in.gridGamma;
+    t.betaTableSize = in.betaTableSize;
+    t.columns = in.columns;
+    t.gammaMax = in.columnMax;
+    t.columnWidth = in.columnWidth;
+    t.betaStart = in.betaStart;
+    t.betaEnd = in.betaEnd;
 
     // One SVD per distinct sigma_t; sigma_s I0 is a per-channel scale of B.
-    const glm::dvec3 sigmaT = medium.sigmaT();
-    const glm::dvec3 scale = medium.sigmaS * scene.light.intensity;
+    const glm::dvec3 sigmaT =
+        scene::Medium{.sigmaS = in.sigmaS, .sigmaA = in.sigmaA, .g = in.g}.sigmaT();
+    const glm::dvec3 scale = in.sigmaS * in.intensity;
     std::map<double, ChannelSvd> bySigma;
     std::array<const ChannelSvd*, 3> channel{};
     for (int c = 0; c < 3; ++c) {
         auto it = bySigma.find(sigmaT[c]);
         if (it == bySigma.end()) {
             KernelGrid grid;
-            grid.g = medium.g;
-            grid.sigmaTD = sigmaT[c] * setup.lightDistance;
+            grid.g = in.g;
+            grid.sigmaTD = sigmaT[c] * in.lightDistance;
             grid.betaStart = t.betaStart;
             grid.betaEnd = t.betaEnd;
             grid.gammaMax = t.gammaMax;
             grid.gridBeta = t.gridBeta;
             grid.gridGamma = t.gridGamma;
-            grid.reach = setup.farDistanceMax / setup.lightDistance;
+            grid.reach = in.farDistanceMax / in.lightDistance;
             it = bySigma.emplace(sigmaT[c], decompose(grid)).first;
         }
         channel[c] = &it->second;
@@ -175,7 +203,7 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
     }
 
     t.scale = scale;
-    t.sharedKernel = sharesOneKernel(scene);  // bySigma holds one SVD exactly then
+    t.sharedKernel = bySigma.size() == 1;
     t.sigmaTMax = std::max({sigmaT.x, sigmaT.y, sigmaT.z});
 
     // The number of terms, and the residual it leaves.
@@ -189,12 +217,12 @@ ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarS
         }
         return r;
     };
-    if (settings.terms > 0) {
-        t.terms = settings.terms;
+    if (in.terms > 0) {
+        t.terms = in.terms;
     } else {
         t.terms = 1;
-        const uint32_t cap = std::max(1u, std::min({kMaxTerms, rank, settings.automaticTermsCap}));
-        while (t.terms < cap && worst(t.terms) > settings.errorTarget) {
+        const uint32_t cap = std::max(1u, std::min({kMaxTerms, rank, in.automaticTermsCap}));
+        while (t.terms < cap && worst(t.terms) > in.errorTarget) {
             ++t.terms;
         }
     }

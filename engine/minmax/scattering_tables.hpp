@@ -60,7 +60,31 @@ struct ScatteringTables {
 /// tables key their SVDs by it). Known before the tables are made.
 bool sharesOneKernel(const scene::Scene& scene);
 
+/// Everything the tables depend on, and nothing else: makeScatteringTables reads only these,
+/// so two frames with equal TableInputs have equal tables, and a cache keyed on them (a host's
+/// frame loop, passes/minmax/table_cache.hpp) is exact. The camera enters through the light's
+/// distance, the beta range of the traversed pixel rays (the epipole angle trims it) and the
+/// farthest ray; the light through its intensity; the medium whole.
+struct TableInputs {
+    glm::dvec3 sigmaS{0.0}, sigmaA{0.0};
+    double g = 0.0;
+    glm::dvec3 intensity{0.0};  ///< I0 per channel
+    double lightDistance = 1.0;
+    double betaStart = 0.0, betaEnd = 0.0;  ///< the grid's beta range
+    double columnMax = 1.0, columnWidth = 1.0, farDistanceMax = 1.0;
+    uint32_t columns = 0;
+    uint32_t gridBeta = 0, gridGamma = 0, betaTableSize = 0;  ///< as set (0: automatic grid)
+    uint32_t terms = 0, automaticTermsCap = 0;
+    double errorTarget = 0.0;
+    bool operator==(const TableInputs&) const = default;
+};
+
+/// The inputs of a point or spot light's tables (a directional light needs none).
+TableInputs tableInputs(const scene::Scene& scene, const EpipolarSetup& setup,
+                        const MinmaxSettings& settings);
+
 /// Point and spot lights only (a directional light needs no tables: directional.hpp).
+ScatteringTables makeScatteringTables(const TableInputs& inputs);
 ScatteringTables makeScatteringTables(const scene::Scene& scene, const EpipolarSetup& setup,
                                       const MinmaxSettings& settings);
 

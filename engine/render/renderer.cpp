@@ -106,8 +106,8 @@ struct Renderer::Impl {
         const uint32_t w = settings.width;
         const uint32_t h = settings.height;
         const bool cpuMethod = runsOnCpu(settings.method);
-        // A frame's min-max state lives until the next frame; any other frame has none.
-        minmax.reset();
+        // The min-max state is kept for the next frame, but only a min-max frame reads it.
+        minmaxFrame = false;
         const fg::Access& readable = fg::access::kTransferSrc;
 
         fg::ImageHandle shadowTarget;
@@ -157,7 +157,11 @@ struct Renderer::Impl {
             fg::ImageHandle scatterTarget =
                 settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{};
             if (settings.method == Method::Minmax) {
-                minmax = passes::prepareMinmax(context, scene, w, h, settings.minmax);
+                if (!minmax) {
+                    minmax = std::make_unique<passes::MinmaxState>(context);
+                }
+                minmax->prepare(scene, w, h, settings.minmax, tables);
+                minmaxFrame = true;
                 if (!scatterTarget.valid()) {
                     // Read back too: its alpha says which pixels hit the bound or were marched.
                     outputs.scatter = std::make_unique<vk::Image>(
@@ -210,7 +214,11 @@ struct Renderer::Impl {
     vk::Buffer frameBuffer;
     fg::TransientPool pool;
     passes::PassResources resources;
-    std::unique_ptr<passes::MinmaxFrameState> minmax;  ///< the current frame's, if minmax
+    /// The min-max method's tables and state, kept across render() calls: a second frame
+    /// with the same table inputs neither recomputes nor uploads them.
+    passes::TableCache tables;
+    std::unique_ptr<passes::MinmaxState> minmax;
+    bool minmaxFrame = false;  ///< the frame last built is a min-max frame
 };
 
 Renderer::Renderer(vk::Context& context, const scene::Scene& scene)
@@ -263,14 +271,14 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     if (!runsOnCpu(settings.method)) {
         const std::vector<float> aov = vk::readbackFloats(impl.context, *outputs.aov, readable);
         result.image = rgbFromRgba(aov, settings.width, settings.height);
-        if (impl.minmax && impl.scene.medium) {
+        if (impl.minmaxFrame && impl.scene.medium) {
             const std::vector<float> scatter =
                 outputs.scatter ? vk::readbackFloats(impl.context, *outputs.scatter, readable)
                                 : aov;
             MinmaxReport report;
-            if (impl.minmax->tables) {
-                report.terms = impl.minmax->tables->terms;
-                report.residual = impl.minmax->tables->maxResidual;
+            if (const minmax::ScatteringTables* tables = impl.minmax->frame().tables()) {
+                report.terms = tables->terms;
+                report.residual = tables->maxResidual;
             }
             report.pixels = size_t(settings.width) * settings.height;
             report.status.resize(report.pixels);

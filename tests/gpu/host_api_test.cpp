@@ -4,6 +4,7 @@
 // the same pixels; missing device extensions and features, and bad fields, are refused by
 // name; the host's allocation callbacks are used for everything volshadow creates.
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <optional>
 
+#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>
 
@@ -154,6 +156,9 @@ struct HostFrame {
     std::vector<bool> resampled;
     std::vector<std::vector<std::string>> framePasses;
     std::vector<FloatImage> frameScatter;
+    std::vector<volshadow::FrameReport> frameReports;
+    /// HostOptions::otherSlot: the scatter of slot 0's frame, recorded with slot 1's.
+    FloatImage otherScatter;
 };
 
 enum class Way { Record, Plan };
@@ -174,6 +179,12 @@ struct HostOptions {
     /// `perFrame` changes the inputs of frame k before its update().
     uint32_t frames = 1;
     std::function<void(volshadow::FrameInputs&, uint32_t frame)> perFrame;
+    /// The frame slot of frame k (default: slot 1 for every frame).
+    std::function<uint32_t(uint32_t frame)> slotOf;
+    /// Frames in flight: slot 0 gets these inputs (changed from the others by this function)
+    /// and is updated after slot 1, and both frames are recorded into one command buffer
+    /// (HostFrame::otherScatter), as frames in flight share a queue.
+    std::function<void(volshadow::FrameInputs&)> otherSlot;
 };
 
 /// volshadow's own shadow pass into an R32F map of distances (its layout, `projection`),
@@ -369,13 +380,13 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
     if (options.tweak) {
         options.tweak(in);
     }
-    const uint32_t slot = 1;
-
     const vk::ImageDesc outputDesc{.width = kWidth, .height = kHeight};
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     vk::Image scatter(context, outputDesc, usage);
     vk::Image transmittance(context, outputDesc, usage);
+    vk::Image otherScatter(context, outputDesc, usage);
+    vk::Image otherTransmittance(context, outputDesc, usage);
     vk::Image color(context,
                     {.width = kWidth, .height = kHeight, .format = VK_FORMAT_R16G16B16A16_SFLOAT},
                     usage | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
@@ -411,29 +422,50 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
     };
     HostFrame out;
     std::vector<std::unique_ptr<vk::Image>> intermediates;
+    const auto recordSlot = [&](VkCommandBuffer cmd, uint32_t slot,
+                                const volshadow::FrameImages& frameImages) {
+        if (options.way == Way::Record) {
+            volumetrics->record(cmd, slot, frameImages);
+            return;
+        }
+        recordPlan(context, cmd, volumetrics->plan(slot),
+                   {{"host-depth", frameImages.depth},
+                    {"host-shadow-map", frameImages.shadowMap},
+                    {"host-scatter", frameImages.scatter},
+                    {"host-transmittance", frameImages.transmittance},
+                    {"host-color", frameImages.color}},
+                   intermediates);
+    };
+    volshadow::FrameImages otherImages = images;
+    otherImages.scatter = {otherScatter.handle(), otherScatter.view()};
+    otherImages.transmittance = {otherTransmittance.handle(), otherTransmittance.view()};
+    uint32_t slot = 1;
     for (uint32_t frame = 0; frame < std::max(options.frames, 1u); ++frame) {
         if (options.perFrame) {
             options.perFrame(in, frame);
         }
+        slot = options.slotOf ? options.slotOf(frame) : 1;
         volumetrics->update(slot, in);
+        if (options.otherSlot) {
+            volshadow::FrameInputs other = in;
+            options.otherSlot(other);
+            volumetrics->update(0, other);
+        }
         context.submitAndWait([&](VkCommandBuffer cmd) {
-            if (options.way == Way::Record) {
-                volumetrics->record(cmd, slot, images);
-                return;
+            recordSlot(cmd, slot, images);
+            if (options.otherSlot) {
+                recordSlot(cmd, 0, otherImages);
             }
-            recordPlan(context, cmd, volumetrics->plan(slot),
-                       {{"host-depth", images.depth},
-                        {"host-shadow-map", images.shadowMap},
-                        {"host-scatter", images.scatter},
-                        {"host-transmittance", images.transmittance},
-                        {"host-color", images.color}},
-                       intermediates);
         });
         out.resampled.push_back(volumetrics->report(slot).shadowMapResampled);
         out.framePasses.push_back(volumetrics->report(slot).passes);
+        out.frameReports.push_back(volumetrics->report(slot));
         if (!options.compositeOver) {
             out.frameScatter.push_back(rgb(vk::readbackFloats(context, scatter, written)));
         }
+    }
+    if (options.otherSlot) {
+        out.otherScatter = rgb(vk::readbackFloats(context, otherScatter, written));
     }
     if (options.compositeOver) {
         const std::vector<std::byte> bytes =
@@ -667,6 +699,93 @@ TEST_F(HostApi, AShadowMapOfTheSameVersionIsNotResampledAgain) {
                                in.light.position[0] += frame == 1 ? 0.25f : 0.0f;
                            }});
     EXPECT_EQ(moved.resampled, (std::vector<bool>{true, true}));
+}
+
+bool hasUploadPass(const std::vector<std::string>& passes) {
+    return std::find(passes.begin(), passes.end(), "upload svd tables") != passes.end();
+}
+
+// The per-frame path keeps the SVD tables: computed once per distinct input (shared by the
+// slots), copied into a slot's images by a transfer pass only when they hold other tables.
+// Frames 0-3 and 6-7 have the scene's medium, frames 4-5 a denser one (other tables, not
+// only another scale); the frames alternate between the two slots.
+TEST_F(HostApi, TablesAreComputedOncePerInputAndUploadedOncePerSlot) {
+    for (const char* name : {"window_room.gltf", "colonnade.gltf"}) {  // point: P; spot: Gamma
+        for (const Way way : {Way::Record, Way::Plan}) {
+            SCOPED_TRACE(fmt::format("{}, way {}", name, way == Way::Record ? "record" : "plan"));
+            const scene::Scene s = shipped(name);
+            const auto denser = [](volshadow::FrameInputs& in) {
+                for (float& a : in.medium->sigmaA) {
+                    a = a * 1.5f + 0.02f;
+                }
+            };
+            const HostFrame frames =
+                renderThroughHost(context(), s, {"d32"}, minmaxSettings(),
+                                  {.way = way,
+                                   .frames = 8,
+                                   .perFrame =
+                                       [&s, &denser](volshadow::FrameInputs& in, uint32_t frame) {
+                                           in.shadowMap.contentVersion = 1;
+                                           in.medium->sigmaA = toArray(s.medium->sigmaA);
+                                           if (frame == 4 || frame == 5) {
+                                               denser(in);
+                                           }
+                                       },
+                                   .slotOf = [](uint32_t frame) { return frame % 2; }});
+            std::vector<bool> computed, uploaded, uploadPass;
+            for (size_t k = 0; k < frames.frameReports.size(); ++k) {
+                computed.push_back(frames.frameReports[k].tablesRecomputed);
+                uploaded.push_back(frames.frameReports[k].tablesUploaded);
+                uploadPass.push_back(hasUploadPass(frames.framePasses[k]));
+            }
+            // Frame 6 is back at the first inputs: cached, but slot 0's images hold frame 4's.
+            EXPECT_EQ(computed,
+                      (std::vector<bool>{true, false, false, false, true, false, false, false}));
+            EXPECT_EQ(uploaded,
+                      (std::vector<bool>{true, true, false, false, true, true, true, true}));
+            EXPECT_EQ(uploadPass, uploaded);
+            // The same inputs give the same pixels, whichever slot and wherever the tables
+            // came from; frames 4 and 5 are a fresh host's frame of the denser medium, so
+            // each read the tables uploaded for it.
+            for (size_t k : {1, 2, 3, 6, 7}) {
+                EXPECT_EQ(compareImages(frames.frameScatter[k], frames.frameScatter[0]).maxAbs, 0.0)
+                    << k;
+            }
+            const HostFrame fresh =
+                renderThroughHost(context(), s, {"d32"}, minmaxSettings(), {.tweak = denser});
+            for (size_t k : {4, 5}) {
+                EXPECT_EQ(compareImages(frames.frameScatter[k], fresh.scatter).maxAbs, 0.0) << k;
+            }
+            EXPECT_GT(compareImages(frames.frameScatter[4], frames.frameScatter[0]).relativeL1,
+                      0.05);
+        }
+    }
+}
+
+// Frames in flight: slot 0 is updated while slot 1's frame is not yet recorded, and both are
+// recorded into one command buffer (with no barrier of the host's between them, as two frames
+// on a queue). Each slot renders its own inputs: the same pixels as the slot alone. Slots
+// sharing a uniform buffer or table images would give slot 1 slot 0's light, and
+// synchronization validation would report the shared images' writes.
+TEST_F(HostApi, TwoSlotsInOneSubmissionKeepTheirOwnFrames) {
+    for (const char* name : {"window_room.gltf", "colonnade.gltf"}) {
+        SCOPED_TRACE(name);
+        const scene::Scene s = shipped(name);
+        const auto brighter = [](volshadow::FrameInputs& in) {
+            for (float& c : in.light.intensity) {
+                c *= 3.0f;
+            }
+            in.camera.view[12] += 0.05f;  // and a camera a little to the side: other tables
+        };
+        const HostFrame both =
+            renderThroughHost(context(), s, {"d32"}, minmaxSettings(), {.otherSlot = brighter});
+        const HostFrame alone = renderThroughHost(context(), s, {"d32"}, minmaxSettings());
+        const HostFrame otherAlone =
+            renderThroughHost(context(), s, {"d32"}, minmaxSettings(), {.tweak = brighter});
+        EXPECT_EQ(compareImages(both.scatter, alone.scatter).maxAbs, 0.0);
+        EXPECT_EQ(compareImages(both.otherScatter, otherAlone.scatter).maxAbs, 0.0);
+        EXPECT_GT(compareImages(both.otherScatter, both.scatter).relativeL1, 1.0);
+    }
 }
 
 TEST_F(HostApi, TheScatterAlphaCarriesTheMinmaxStatusWhenAsked) {

@@ -4,7 +4,8 @@
 # Asserts: zero validation messages; the swapchain frames (read back) equal the frames of
 # `volshadow render --script` (the same path without a window) and agree with `volshadow
 # render` at the same camera within the bounds below; the frame after the resize has the new
-# size; a camera-only frame re-ran only view-dependent passes; without a display `view`
+# size; a camera-only frame re-ran only view-dependent passes, and still frames neither
+# recomputed nor (once each slot holds them) uploaded the SVD tables; without a display `view`
 # exits 1 saying so. Usage: viewer_test.sh VOLSHADOW SOURCE_DIR WORK_DIR
 set -u
 bin=$1
@@ -116,8 +117,21 @@ JSON
                 bad.push(`frame ${k} resampled the shadow map: ${f[k].passes_run}`);
         }
         if (!f[4].passes_run.includes("overlay")) bad.push("frame 4 drew no overlay");
-        if (bad.length) { console.log(bad.join("; ")); process.exit(1); }' "$dir/view.json"; then
-        ok "$name: timings: camera-only frames ran only view-dependent passes; resize seen"
+        // Min-max: the SVD tables follow the camera and the size (frames 0, 1, 2); frames 3
+        // and 4 stand still, so they come from the cache, and slot 0 (frame 4) already holds
+        // frame 2'"'"'s: no upload pass; slot 1 (frame 3) holds frame 1'"'"'s: one upload.
+        if (process.argv[2] === "minmax") {
+            const up = k => f[k].passes_run.includes("upload svd tables");
+            for (const k of [0, 1, 2])
+                if (!f[k].tables_recomputed || !f[k].tables_uploaded || !up(k))
+                    bad.push(`frame ${k} did not compute and upload its tables`);
+            if (f[3].tables_recomputed || !f[3].tables_uploaded || !up(3))
+                bad.push("frame 3 recomputed its tables or did not upload them to slot 1");
+            if (f[4].tables_recomputed || f[4].tables_uploaded || up(4))
+                bad.push(`frame 4 redid its tables: ${f[4].passes_run}`);
+        }
+        if (bad.length) { console.log(bad.join("; ")); process.exit(1); }' "$dir/view.json" "$method"; then
+        ok "$name: timings: camera-only frames ran only view-dependent passes; resize seen; still frames kept the tables"
     else
         fail "$name: timings"
     fi

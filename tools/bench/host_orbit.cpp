@@ -3,8 +3,11 @@
 // frames; each frame the host (tools/host_stand_in) rasterises its depth buffer, then calls
 // Volumetrics::update and ::record, alternating two frame slots. Reported: the CPU ms of
 // update and record (the first frame apart: it builds pipelines and tables), median and
-// worst, and the GPU ms of the recorded passes (timestamps around record), median. See
-// docs/results.md, "Host API: CPU cost per frame".
+// worst, and the GPU ms of the recorded passes (timestamps around record), median. Then the
+// camera holds still for --still-frames frames: what a frame costs when nothing moved (the
+// SVD tables come from the cache, nothing is uploaded). The light stands still throughout,
+// so the host hands its shadow map over with one contentVersion and volshadow resamples it
+// once per slot. See docs/results.md, "Host API: CPU cost per frame".
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +42,7 @@ struct Options {
     uint32_t height = 512;
     uint32_t shadowSize = 1024;
     uint32_t frames = 100;
+    uint32_t stillFrames = 20;
     double arcDegrees = 30.0;
     std::string device;
 };
@@ -73,7 +77,9 @@ double worst(const std::vector<double>& v) {
 struct Costs {
     double firstCpuMs = 0.0;
     std::vector<double> updateMs, recordMs, cpuMs, gpuMs;
-    uint32_t tablesRecomputed = 0;
+    uint32_t tablesRecomputed = 0, tablesUploaded = 0, shadowResampled = 0;
+    std::vector<double> stillCpuMs, stillGpuMs;  ///< the frames after the arc
+    uint32_t stillTablesRecomputed = 0, stillTablesUploaded = 0;
 };
 
 /// Standard-Z Vulkan perspective (y down), as a typical host's.
@@ -127,8 +133,10 @@ Costs orbit(vs::vk::Context& context, const vs::scene::Scene& s, volshadow::Meth
     const glm::dvec3 target = s.camera.position + 10.0 * s.camera.forward;
     const glm::dvec3 axis = glm::normalize(s.camera.up);
     Costs costs;
-    for (uint32_t frame = 0; frame < o.frames; ++frame) {
-        const double t = o.frames > 1 ? double(frame) / double(o.frames - 1) - 0.5 : 0.0;
+    for (uint32_t frame = 0; frame < o.frames + o.stillFrames; ++frame) {
+        const bool still = frame >= o.frames;
+        const uint32_t pose = std::min(frame, o.frames - 1);
+        const double t = o.frames > 1 ? double(pose) / double(o.frames - 1) - 0.5 : 0.0;
         const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), glm::radians(o.arcDegrees) * t, axis);
         const glm::dvec3 eye =
             target + glm::dvec3(turn * glm::dvec4(s.camera.position - target, 0));
@@ -152,6 +160,7 @@ Costs orbit(vs::vk::Context& context, const vs::scene::Scene& s, volshadow::Meth
                     .outerConeAngle = float(l.outerConeAngle)};
         in.shadowMap.present = shadow != nullptr;
         in.shadowMap.size = o.shadowSize;
+        in.shadowMap.contentVersion = 1;  // rendered once: the light never moves
         for (size_t k = 0; k < shadowVps.size(); ++k) {
             in.shadowMap.viewProjection[k] = toArray(glm::dmat4(shadowVps[k]));
         }
@@ -182,7 +191,17 @@ Costs orbit(vs::vk::Context& context, const vs::scene::Scene& s, volshadow::Meth
             timer.end(cmd);
         });
         const double gpuMs = timer.results().front().ms;
-        costs.tablesRecomputed += volumetrics->report(slot).tablesRecomputed ? 1 : 0;
+        const volshadow::FrameReport report = volumetrics->report(slot);
+        if (still) {
+            costs.stillCpuMs.push_back(updateMs + recordMs);
+            costs.stillGpuMs.push_back(gpuMs);
+            costs.stillTablesRecomputed += report.tablesRecomputed ? 1 : 0;
+            costs.stillTablesUploaded += report.tablesUploaded ? 1 : 0;
+            continue;
+        }
+        costs.tablesRecomputed += report.tablesRecomputed ? 1 : 0;
+        costs.tablesUploaded += report.tablesUploaded ? 1 : 0;
+        costs.shadowResampled += report.shadowMapResampled ? 1 : 0;
         if (frame == 0) {
             costs.firstCpuMs = updateMs + recordMs;
             continue;
@@ -206,12 +225,15 @@ int run(const Options& o) {
     vs::vk::Context context(vs::vk::ContextOptions{.validate = false, .device = o.device});
     fmt::print(
         "Device: {}. {}x{}, shadow map {}, {} frames along a {} degree arc, two frame "
-        "slots, frames submitted one at a time.\n\n",
-        context.properties().deviceName, o.width, o.height, o.shadowSize, o.frames, o.arcDegrees);
+        "slots, frames submitted one at a time; then {} frames with the camera still.\n\n",
+        context.properties().deviceName, o.width, o.height, o.shadowSize, o.frames, o.arcDegrees,
+        o.stillFrames);
     fmt::print(
         "| scene | method | first frame CPU ms | update ms median / worst | record ms median "
-        "/ worst | CPU ms median / worst | GPU ms median | tables recomputed |\n");
-    fmt::print("|---|---|---|---|---|---|---|---|\n");
+        "/ worst | CPU ms median / worst | GPU ms median | tables computed / uploaded | shadow "
+        "map resampled | still: CPU ms median / worst | still: GPU ms median | still: tables "
+        "computed / uploaded |\n");
+    fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& name : names) {
         const std::filesystem::path file = std::filesystem::path(o.scenes) / (name + ".gltf");
         const vs::scene::Scene s = vs::scene::loadScene(file.string());
@@ -219,10 +241,13 @@ int run(const Options& o) {
             const Costs c = orbit(context, s, method, o);
             fmt::print(
                 "| {} | {} | {:.2f} | {:.3f} / {:.3f} | {:.3f} / {:.3f} | {:.3f} / {:.3f} | "
-                "{:.2f} | {} of {} |\n",
+                "{:.2f} | {} / {} of {} | {} of {} | {:.3f} / {:.3f} | {:.2f} | {} / {} of {} |\n",
                 name, volshadow::toString(method), c.firstCpuMs, median(c.updateMs),
                 worst(c.updateMs), median(c.recordMs), worst(c.recordMs), median(c.cpuMs),
-                worst(c.cpuMs), median(c.gpuMs), c.tablesRecomputed, o.frames);
+                worst(c.cpuMs), median(c.gpuMs), c.tablesRecomputed, c.tablesUploaded, o.frames,
+                c.shadowResampled, o.frames, median(c.stillCpuMs), worst(c.stillCpuMs),
+                median(c.stillGpuMs), c.stillTablesRecomputed, c.stillTablesUploaded,
+                o.stillFrames);
             std::fflush(stdout);
         }
     }
@@ -246,6 +271,9 @@ int main(int argc, char** argv) {
         app.add_option("--shadow-size", o.shadowSize, "shadow map side")->capture_default_str();
         app.add_option("--frames", o.frames, "frames along the arc")->capture_default_str();
         app.add_option("--arc", o.arcDegrees, "degrees the camera turns")->capture_default_str();
+        app.add_option("--still-frames", o.stillFrames,
+                       "frames with the camera still after the arc")
+            ->capture_default_str();
         app.add_option("--device", o.device, "Vulkan device by index or name substring");
         try {
             app.parse(argc, argv);

@@ -54,6 +54,7 @@ std::string FrameLog::json(const std::string& device, const std::string& scene) 
                           {"shadow_map_rendered", r.shadowRendered},
                           {"shadow_map_resampled", r.shadowResampled},
                           {"tables_recomputed", r.tablesRecomputed},
+                          {"tables_uploaded", r.tablesUploaded},
                           {"graph_rebuilt", r.graphRebuilt},
                           {"svd_terms", r.svdTerms},
                           {"svd_residual", r.svdResidual}});

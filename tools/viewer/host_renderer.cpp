@@ -379,6 +379,7 @@ FrameReport HostRenderer::record(VkCommandBuffer cmd, uint32_t slotIndex, const 
     const volshadow::FrameReport done = impl.volumetrics->report(slotIndex);
     report.shadowResampled = done.shadowMapResampled;
     report.tablesRecomputed = done.tablesRecomputed;
+    report.tablesUploaded = done.tablesUploaded;
     report.svdTerms = done.svdTerms;
     report.svdResidual = done.svdResidual;
 

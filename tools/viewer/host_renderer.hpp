@@ -51,6 +51,7 @@ struct FrameReport {
     bool shadowRendered = false;      ///< the viewer's shadow map was rendered
     bool shadowResampled = false;     ///< volshadow resampled it into the slot's copy
     bool tablesRecomputed = false;    ///< volshadow recomputed the SVD tables
+    bool tablesUploaded = false;      ///< and copied them into the slot's images
     bool graphRebuilt = false;        ///< the slot's frame graph was built and compiled anew
     uint32_t svdTerms = 0;
     double svdResidual = 0.0;

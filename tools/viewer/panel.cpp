@@ -60,8 +60,8 @@ void timings(const FrameLog& log, const std::string& device) {
     const FrameReport& r = last.report;
     ImGui::Text("shadow map %s, volshadow's copy %s,", r.shadowRendered ? "drawn" : "kept",
                 r.shadowResampled ? "resampled" : "kept");
-    ImGui::Text("SVD tables %s, frame graph %s", r.tablesRecomputed ? "recomputed" : "kept",
-                r.graphRebuilt ? "rebuilt" : "kept");
+    ImGui::Text("SVD tables %s%s, frame graph %s", r.tablesRecomputed ? "recomputed" : "kept",
+                r.tablesUploaded ? " and uploaded" : "", r.graphRebuilt ? "rebuilt" : "kept");
     if (r.svdTerms > 0) {
         ImGui::Text("SVD: %u terms, residual %.3g", r.svdTerms, r.svdResidual);
     }

@@ -153,10 +153,35 @@ void checkAttachments(const Declarations& decl, const PassNode& pass, Problems& 
     }
 }
 
+// A transfer pass copies and does nothing else: every use is in the transfer stage.
+void checkTransferUses(const Declarations& decl, const PassNode& pass, Problems& problems) {
+    if (!pass.attachments.empty()) {
+        problems.add("transfer pass \"{}\" declares {} attachment(s); a transfer pass only copies",
+                     pass.name, pass.attachments.size());
+    }
+    for (const Use& use : pass.uses) {
+        if (use.handle.id >= decl.resources.size()) {
+            continue;
+        }
+        const VkPipelineStageFlags2 other =
+            use.access.stage & ~(VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT);
+        if (other != 0 || use.access.stage == 0) {
+            problems.add(
+                "transfer pass \"{}\" uses {} in stage {}; a transfer pass only copies "
+                "(stage TRANSFER or COPY)",
+                pass.name, versionLabel(decl, use.handle), stageNames(use.access.stage));
+        }
+    }
+}
+
 }  // namespace
 
 void checkPassRules(const Declarations& decl, Problems& problems) {
     for (const PassNode& pass : decl.passes) {
+        if (pass.form == PassForm::Transfer) {
+            checkTransferUses(decl, pass, problems);
+            continue;
+        }
         checkAttachments(decl, pass, problems);
         if (pass.form != PassForm::Fragment) {
             continue;

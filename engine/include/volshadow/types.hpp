@@ -13,8 +13,9 @@ using Vec3 = std::array<float, 3>;
 using Mat4 = std::array<float, 16>;
 
 /// How a pass runs: fragment passes obey the DX9-class profile (docs/dx9-profile.md); the
-/// compute form exists for comparison.
-enum class PassForm { Fragment, Compute };
+/// compute form exists for comparison; a transfer pass only copies (uploads of tables from a
+/// staging buffer, what a DX9 part does with UpdateTexture).
+enum class PassForm { Fragment, Compute, Transfer };
 
 /// The in-scattering method: brute-force ray marching, or the 1D min-max mipmap method of
 /// Chen, Baran, Durand and Jarosz (I3D 2011).

@@ -38,7 +38,13 @@ struct FrameReport {
     std::vector<std::string> passes;  ///< the passes of the frame, in order
     uint32_t svdTerms = 0;            ///< min-max, point and spot lights
     double svdResidual = 0.0;         ///< largest relative residual of the SVD tables
-    bool tablesRecomputed = false;    ///< the SVD tables' inputs changed
+    /// The SVD tables were computed: no earlier frame (of any slot, among the few kept) had
+    /// exactly their inputs (the light's distance and the beta range seen from the camera,
+    /// the medium, the light's intensity, the settings).
+    bool tablesRecomputed = false;
+    /// The frame copies the tables into the slot's images (a transfer pass in its graph):
+    /// they changed since the slot's last recorded frame.
+    bool tablesUploaded = false;
     /// The host's shadow map was resampled into the slot's copy (ShadowMapInput::contentVersion).
     bool shadowMapResampled = false;
     double updateCpuMs = 0.0;  ///< CPU time of update()

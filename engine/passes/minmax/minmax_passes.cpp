@@ -18,50 +18,6 @@ namespace {
 constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr uint32_t kMinmaxBinding = 5;
 
-std::unique_ptr<vk::Image> uploadTable(vk::Context& context, uint32_t width, uint32_t height,
-                                       const std::vector<float>& rgba) {
-    auto image =
-        std::make_unique<vk::Image>(context, fg::ImageDesc{.width = width, .height = height},
-                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    vk::uploadImage(context, *image, std::as_bytes(std::span<const float>(rgba)),
-                    fg::access::kSampledFragment);
-    return image;
-}
-
-// Whether any pixel is left to the epipole pass. The shader decides per pixel in float with
-// the exact thresholds; the CPU answers with slightly wider ones, so that a pixel the shader
-// leaves to the epipole pass never finds that pass culled.
-bool anyPixelMarched(const scene::Scene& scene, const minmax::EpipolarSetup& setup,
-                     const std::optional<minmax::ScatteringTables>& tables,
-                     const minmax::MinmaxSettings& settings, uint32_t width, uint32_t height) {
-    const scene::Camera& camera = scene.camera;
-    const glm::dvec3 forward = glm::normalize(camera.forward);
-    const double angle = settings.epipoleAngle * 1.01;
-    const double shortRay = settings.minRaySpan * setup.columnMax * 1.01;
-    // The tail criterion with a 1% wider threshold and a 1% lower attenuation change.
-    minmax::MinmaxSettings wide = settings;
-    wide.tailCells *= 1.01;
-    const auto tailWide = [&](double sinBeta, double cosBeta, double gammaFar, double far) {
-        return tables && minmax::tailAttenuationChange(
-                             setup.lightDistance, sinBeta, cosBeta, gammaFar, far,
-                             minmax::tailThreshold(*tables, wide),
-                             tables->sigmaTMax) > 0.99 * minmax::kTailAttenuationChange;
-    };
-    const minmax::EpipolarFrame<double> frame = setup.frame();
-    for (uint32_t y = 0; y < height; ++y) {
-        for (uint32_t x = 0; x < width; ++x) {
-            const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
-            const double far = camera.zfar / std::max(glm::dot(v, forward), 1e-6);
-            const minmax::PixelCoordinates<double> p = minmax::pixelCoordinates(frame, v, far);
-            if (p.beta < angle || minmax::kPiD - p.beta < angle || p.end < shortRay ||
-                tailWide(p.sinBeta, p.cosBeta, p.end, far)) {
-                return true;
-            }
-        }
-    }
-    return false;
-}
-
 const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
     switch (scene.light.type) {
         case scene::LightType::Point:
@@ -84,6 +40,39 @@ const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
     return "";
 }
 
+// The frame's table images in the graph: as the slot's last frame left them, or, when the
+// slot's images do not hold this frame's tables yet, written first by a copy from staging.
+struct TableImports {
+    fg::ImageHandle b;       ///< B
+    fg::ImageHandle second;  ///< P, or the per-column Gamma of a spot light
+};
+
+TableImports importTables(fg::FrameGraph& graph, const MinmaxState& minmax) {
+    if (minmax.frame().tables() == nullptr) {
+        return {};
+    }
+    const fg::Access& sampled = fg::access::kSampledFragment;
+    const vk::Image& b = *minmax.bTable();
+    const vk::Image& second = minmax.frame().textured ? *minmax.gammaColumn() : *minmax.pTable();
+    const char* secondName = minmax.frame().textured ? "svd-Gamma-per-column" : "svd-P";
+    if (!minmax.uploadPending()) {
+        return {graph.importImage("svd-B", b.physical(), sampled, sampled),
+                graph.importImage(secondName, second.physical(), sampled, sampled)};
+    }
+    // Written whole by the copy, so what the images held before is discarded.
+    TableImports out{graph.importImage("svd-B", b.physical(), fg::access::kNone, sampled),
+                     graph.importImage(secondName, second.physical(), fg::access::kNone, sampled)};
+    graph.addPass("upload svd tables", fg::PassForm::Transfer,
+                  [&](fg::PassBuilder& builder) -> fg::ExecuteFn {
+                      out.b = builder.write(out.b, fg::access::kTransferDst);
+                      out.second = builder.write(out.second, fg::access::kTransferDst);
+                      return [&minmax](fg::PassContext& ctx) {
+                          minmax.recordUpload(ctx.commandBuffer());
+                      };
+                  });
+    return out;
+}
+
 void setScissor(VkCommandBuffer cmd, glm::uvec2 origin, uint32_t width, uint32_t height) {
     const VkRect2D scissor{{int32_t(origin.x), int32_t(origin.y)}, {width, height}};
     vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -91,110 +80,20 @@ void setScissor(VkCommandBuffer cmd, glm::uvec2 origin, uint32_t width, uint32_t
 
 }  // namespace
 
-std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scene::Scene& scene,
-                                                uint32_t width, uint32_t height,
-                                                const minmax::MinmaxSettings& settings) {
-    minmax::validateMinmaxSettings(settings);
-    auto state = std::make_unique<MinmaxFrameState>();
-    state->setup = minmax::makeEpipolarSetup(scene, width, height, settings);
-    const minmax::EpipolarSetup& setup = state->setup;
-    state->textured = scene.light.type == scene::LightType::Spot;
-    state->prefixStride = state->textured && !scene.light.texture ? kFalloffStride : 1;
-    if (!setup.directional) {
-        minmax::MinmaxSettings tableSettings = settings;
-        if (state->textured) {
-            // --terms 0 picks no more terms than the per-row sums can hold: slices x lane
-            // groups (four terms each, per summed channel) <= 4096 texels (gpu_tables.hpp).
-            const uint32_t channels =
-                sumChannelsFor(minmax::sharesOneKernel(scene), scene.light.texture.has_value());
-            const uint32_t groups = dx9::kMaxImageSide / std::max(1u, setup.slices * channels);
-            tableSettings.automaticTermsCap = std::max(1u, 4 * groups);
-        }
-        state->tables = minmax::makeScatteringTables(scene, setup, tableSettings);
-    }
-    if (state->tables) {
-        state->gpuTables = packTables(*state->tables, scene.light.texture.has_value());
-    }
-    const uint32_t laneGroups =
-        state->gpuTables ? state->gpuTables->sumChannels * state->gpuTables->groups : 0;
-    if (state->textured && setup.slices * laneGroups > dx9::kMaxImageSide) {
-        failField("minmax.slices", setup.slices,
-                  "with {} SVD terms a spot light's per-row tables are slices x {} lane groups "
-                  "(four terms each, per colour channel when they differ) = {} texels high, "
-                  "above the {} a DX9-class texture allows; lower minmax.slices or minmax.terms",
-                  state->tables->terms, laneGroups, setup.slices * laneGroups, dx9::kMaxImageSide);
-    }
-    state->atlas = layoutTreeAtlas(setup.columns, setup.slices);
-    state->epipolePass = anyPixelMarched(scene, setup, state->tables, settings, width, height);
-
-    const minmax::EpipolarFrame<float> f = setup.frameFloat();
-    MinmaxUniforms& u = state->uniforms;
-    u.l = glm::vec4(f.l, f.lightDistance);
-    u.u1 = glm::vec4(f.u1, f.alphaStart);
-    u.u2 = glm::vec4(f.u2, f.alphaSpan);
-    u.grid = glm::vec4(f.slices, f.columns, f.columnWidth, f.fullCircle ? 1.0f : 0.0f);
-    if (state->tables) {
-        const minmax::ScatteringTables& t = *state->tables;
-        u.tables =
-            glm::vec4(float(t.terms), float(t.betaStart), float(t.betaEnd), float(t.betaTableSize));
-    }
-    u.march = glm::vec4(float(settings.epipoleAngle),
-                        state->epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f,
-                        float(settings.maxIterations), float(settings.fallbackSteps));
-    const TreeAtlas& atlas = state->atlas;
-    u.tail = glm::vec4(0.0f);  // x = 0: no tail criterion
-    if (state->epipolePass && state->tables) {
-        u.tail =
-            glm::vec4(float(minmax::tailThreshold(*state->tables, settings)),
-                      float(state->tables->sigmaTMax), float(minmax::kTailAttenuationChange), 0.0f);
-    }
-    const uint32_t coarse = (setup.columns + state->prefixStride - 1) / state->prefixStride;
-    u.prefix = glm::vec4(float(state->prefixStride), float(coarse + 1), 0.0f, 0.0f);
-    u.tree = glm::vec4(float(atlas.width.size()), float(atlas.atlasWidth),
-                       setup.directional ? 1.0f : 0.0f, state->textured ? 1.0f : 0.0f);
-    u.lanes = glm::vec4(0.0f, 1.0f, 1.0f, float(atlas.atlasHeight));
-    u.scale = glm::vec4(1.0f);
-    if (state->gpuTables) {
-        const GpuTables& g = *state->gpuTables;
-        u.lanes = glm::vec4(float(g.groups), float(g.sumChannels), float(g.kernelChannels),
-                            float(atlas.atlasHeight));
-        u.scale = glm::vec4(g.scale, 0.0f);
-    }
-    u.treeLayout = glm::vec4(atlas.formula, 0.0f);
-    u.inverseAtlas =
-        glm::vec4(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight), 0.0f, 0.0f);
-    state->uniformBuffer = std::make_unique<vk::Buffer>(context, sizeof(MinmaxUniforms),
-                                                        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    std::memcpy(state->uniformBuffer->mapped(), &u, sizeof(u));
-
-    if (state->gpuTables) {
-        const GpuTables& g = *state->gpuTables;
-        const uint32_t rows = g.kernelChannels * g.groups;
-        state->bTable = uploadTable(context, g.betaTableSize, rows, g.b);
-        if (state->textured) {
-            state->gammaColumn = uploadTable(context, g.columns, rows, g.gammaColumn);
-        } else {
-            state->pTable = uploadTable(context, g.columns + 1, rows, g.p);
-        }
-    }
-    return state;
-}
-
 fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& resources,
-                                const MinmaxFrameState& state, const MinmaxInputs& inputs,
+                                const MinmaxState& minmax, const MinmaxInputs& inputs,
                                 fg::ImageHandle target) {
     const scene::Scene& scene = resources.scene;
+    const MinmaxCpuFrame& state = minmax.frame();
     const uint32_t slices = state.setup.slices;
     const uint32_t columns = state.setup.columns;
-    const VkBuffer minmaxBuffer = state.uniformBuffer->handle();
+    const VkBuffer minmaxBuffer = minmax.uniformBuffer();
     const auto pushUniforms = [&resources, minmaxBuffer](vk::DescriptorWrites& writes) {
         writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
         writes.uniformBuffer(kMinmaxBinding, minmaxBuffer, 0, sizeof(MinmaxUniforms));
     };
     const fg::Access& sampled = fg::access::kSampledFragment;
-    const auto importTable = [&graph, &sampled](const char* name, const vk::Image& image) {
-        return graph.importImage(name, image.physical(), sampled, sampled);
-    };
+    const TableImports tables = importTables(graph, minmax);
 
     // Rectification: S as level 0 of the tree atlas (and T for spot lights, same layout).
     const TreeAtlas& atlas = state.atlas;
@@ -316,16 +215,16 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     // Prefix sums of Gamma_i T per row (spot lights), by log-step passes.
     fg::ImageHandle prefix;
     fg::ImageHandle bTable;
-    if (state.tables) {
-        bTable = importTable("svd-B", *state.bTable);
-        prefix = state.textured ? fg::ImageHandle{} : importTable("svd-P", *state.pTable);
+    if (state.tables() != nullptr) {
+        bTable = tables.b;
+        prefix = state.textured ? fg::ImageHandle{} : tables.second;
     }
     if (state.textured) {
-        const GpuTables& g = *state.gpuTables;
+        const GpuTables& g = *state.gpuTables();
         // Texel x holds P at column edge min(x * stride, columns).
         const uint32_t coarse = (columns + state.prefixStride - 1) / state.prefixStride;
         const fg::ImageDesc desc{.width = coarse + 1, .height = slices * g.sumChannels * g.groups};
-        const fg::ImageHandle gammaColumn = importTable("svd-Gamma-per-column", *state.gammaColumn);
+        const fg::ImageHandle gammaColumn = tables.second;
         graph.addPass(
             "prefix init", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
                 b.read(t, sampled);
@@ -395,8 +294,8 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             }
             scatter = b.writeColor(image, 0);  // the full-screen draw writes every pixel
             const bool directional = state.setup.directional;
-            const bool oneGroup = state.gpuTables && state.gpuTables->groups == 1 &&
-                                  state.gpuTables->sumChannels == 1;
+            const GpuTables* g = state.gpuTables();
+            const bool oneGroup = g != nullptr && g->groups == 1 && g->sumChannels == 1;
             const fg::ImageHandle distance = inputs.surfaceDistance;
             const fg::ImageHandle treeHandle = tree[0];
             const fg::ImageHandle bHandle = bTable;

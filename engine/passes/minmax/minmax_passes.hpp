@@ -6,44 +6,16 @@
 //   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log-step passes
 //   minmax scatter     per pixel: stackless traversal, lit runs from the tables
 //   epipole march      ray marching of the pixels near the epipole (only when some exist)
-// The CPU part of a frame (epipolar setup, SVD tables) is engine/minmax; each pass mirrors
-// its CPU emulation there. See engine/passes/minmax/README.md.
-
-#include <memory>
-#include <optional>
+//   upload svd tables  a copy of the tables into the slot's images, when they changed
+// The CPU part of a frame (epipolar setup, SVD tables) is engine/minmax, driven per slot by
+// MinmaxState (minmax_state.hpp); each pass mirrors its CPU emulation there. See
+// engine/passes/minmax/README.md.
 
 #include "fg/frame_graph.hpp"
-#include "minmax/epipolar_setup.hpp"
-#include "minmax/minmax_settings.hpp"
-#include "minmax/scattering_tables.hpp"
-#include "passes/minmax/gpu_tables.hpp"
-#include "passes/minmax/minmax_uniforms.hpp"
-#include "passes/minmax/tree_atlas.hpp"
+#include "passes/minmax/minmax_state.hpp"
 #include "passes/pass_resources.hpp"
-#include "vk/buffer.hpp"
-#include "vk/image.hpp"
 
 namespace vs::passes {
-
-/// What the CPU computed for this frame, and the tables it uploaded.
-struct MinmaxFrameState {
-    minmax::EpipolarSetup setup;
-    std::optional<minmax::ScatteringTables> tables;  ///< point and spot lights
-    MinmaxUniforms uniforms{};
-    bool textured = false;               ///< spot light: per-row prefix sums of Gamma_i T
-    uint32_t prefixStride = 1;           ///< columns a texel of the per-row sums (kFalloffStride)
-    bool epipolePass = false;            ///< some pixel is ray-marched instead of traversed
-    TreeAtlas atlas;                     ///< where S and each tree level sit
-    std::optional<GpuTables> gpuTables;  ///< the tables as uploaded (four terms a texel)
-    std::unique_ptr<vk::Buffer> uniformBuffer;
-    std::unique_ptr<vk::Image> bTable, pTable, gammaColumn;
-};
-
-/// The CPU share of a frame: the epipolar setup, the SVD tables and their upload, the
-/// uniforms. Throws vs::Error for settings out of range (naming the flag).
-std::unique_ptr<MinmaxFrameState> prepareMinmax(vk::Context& context, const scene::Scene& scene,
-                                                uint32_t width, uint32_t height,
-                                                const minmax::MinmaxSettings& settings);
 
 struct MinmaxInputs {
     uint32_t width = 0;
@@ -65,7 +37,7 @@ inline constexpr uint32_t kFalloffStride = 4;
 /// Adds the passes; returns the in-scattered radiance (RGBA32F; alpha 1 traversed, 2 the
 /// traversal hit its bound, 0 ray-marched near the epipole).
 fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& resources,
-                                const MinmaxFrameState& state, const MinmaxInputs& inputs,
+                                const MinmaxState& minmax, const MinmaxInputs& inputs,
                                 fg::ImageHandle target = {});
 
 }  // namespace vs::passes
