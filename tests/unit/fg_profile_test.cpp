@@ -36,6 +36,27 @@ TEST(FrameGraphProfile, FragmentPassStorageWriteRefused) {
     EXPECT_EQ(compileOnePass(PassForm::Compute, declare), "compiled");
 }
 
+// A transfer pass (the upload of a frame's tables) copies and does nothing else.
+TEST(FrameGraphProfile, TransferPassOnlyCopies) {
+    EXPECT_EQ(compileOnePass(PassForm::Transfer,
+                             [](PassBuilder& b) {
+                                 (void)b.write(b.create("table", kDesc), access::kTransferDst);
+                             }),
+              "compiled");
+    EXPECT_TRUE(contains(compileOnePass(PassForm::Transfer,
+                                        [](PassBuilder& b) {
+                                            b.read(b.create("table", kDesc),
+                                                   access::kSampledFragment);
+                                        }),
+                         "transfer pass \"effect\" uses \"table\"@0 in stage fragment; a "
+                         "transfer pass only copies"));
+    EXPECT_TRUE(contains(compileOnePass(PassForm::Transfer,
+                                        [](PassBuilder& b) {
+                                            (void)b.writeColor(b.create("table", kDesc), 0);
+                                        }),
+                         "transfer pass \"effect\" declares 1 attachment(s)"));
+}
+
 TEST(FrameGraphProfile, FragmentPassShaderWriteInGeneralRefused) {
     // A storage write spelled with the legacy bits and fragment-stage only.
     const Access sneaky{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
