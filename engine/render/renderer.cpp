@@ -176,7 +176,7 @@ struct Renderer::Impl {
                                                    .form = settings.path,
                                                    .surfaceDistance = camera.surfaceDistance,
                                                    .shadowMap = shadowMap,
-                                                   .minmax = minmax.get()};
+                                                   .minmax = minmaxFrame ? minmax.get() : nullptr};
             scatter = effect::addVolumetrics(graph, resources, inputs, scatterTarget);
         }
         fg::ImageHandle displayTarget;

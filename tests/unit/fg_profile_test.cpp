@@ -50,11 +50,10 @@ TEST(FrameGraphProfile, TransferPassOnlyCopies) {
                                         }),
                          "transfer pass \"effect\" uses \"table\"@0 in stage fragment; a "
                          "transfer pass only copies"));
-    EXPECT_TRUE(contains(compileOnePass(PassForm::Transfer,
-                                        [](PassBuilder& b) {
-                                            (void)b.writeColor(b.create("table", kDesc), 0);
-                                        }),
-                         "transfer pass \"effect\" declares 1 attachment(s)"));
+    EXPECT_TRUE(contains(
+        compileOnePass(PassForm::Transfer,
+                       [](PassBuilder& b) { (void)b.writeColor(b.create("table", kDesc), 0); }),
+        "transfer pass \"effect\" declares 1 attachment(s)"));
 }
 
 TEST(FrameGraphProfile, FragmentPassShaderWriteInGeneralRefused) {
