@@ -5,7 +5,7 @@
 # CPU ms of a frame's work, the median GPU ms of its passes, the median interval between frames
 # (so the frame rate), and how many frames redrew the shadow map and rebuilt the graph; the
 # first 4 frames (pipelines compiled, graphs built for both slots) are left out of the medians.
-# Usage: viewer_times.sh VOLSHADOW SCENES_DIR WORK_DIR [SCENE...]
+# Usage: [METHODS="minmax raymarch"] viewer_times.sh VOLSHADOW SCENES_DIR WORK_DIR [SCENE...]
 set -eu
 bin=$1
 scenes=$2
@@ -31,7 +31,7 @@ for name in "${names[@]}"; do
         path="$work/path_${name}_${size}.json"
         printf '{"frames": 40, "keys": [{"frame": 0, "size": [%s, %s], "camera": {"position": [%s], "target": [%s]}}, {"frame": 39, "camera": {"position": [%s], "target": [%s]}}]}\n' \
             "$w" "$h" "${from[$name]}" "${target[$name]}" "${to[$name]}" "${target[$name]}" >"$path"
-        for method in minmax raymarch; do
+        for method in ${METHODS:-minmax raymarch}; do
             out="$work/${name}_${size}_${method}"
             mkdir -p "$out"
             "$bin" view "$scenes/$name.gltf" --size "$size" --method "$method" \
