@@ -11,6 +11,7 @@
 #include "effect/volumetrics.hpp"
 #include "passes/frame_uniforms.hpp"
 #include "passes/host_io/host_io_passes.hpp"
+#include "passes/host_io/host_shadow_coverage.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "scene/scene_validation.hpp"
 
@@ -260,7 +261,10 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
                                   fg::access::kSampledFragment);
             shadowMap = passes::addHostShadowPasses(
                 graph, *slot.resources, light.projection, light.shadowSize,
-                imports.shadowMap.handle, fragmentRead(inputs.shadowMap.layout), light.layered,
+                imports.shadowMap.handle, fragmentRead(inputs.shadowMap.layout),
+                light.layered ? passes::hostLayersOfEachFace(
+                                    light.shadow, 6, light.projection.origin, light.shadowSize)
+                              : std::array<uint32_t, 6>{1, 1, 1, 1, 1, 1},
                 slot.hostShadowUniforms.handle(), target);
             slot.shadowSource = inputs;
             shadowResampled = true;

@@ -185,6 +185,9 @@ struct HostOptions {
     /// and is updated after slot 1, and both frames are recorded into one command buffer
     /// (HostFrame::otherScatter), as frames in flight share a queue.
     std::function<void(volshadow::FrameInputs&)> otherSlot;
+    /// A point light's host map with its six layers turned by this many degrees about the
+    /// light (about the axis (1, 2, 3)): faces of the host's own orientation.
+    double turnLayersDegrees = 0.0;
 };
 
 /// volshadow's own shadow pass into an R32F map of distances (its layout, `projection`),
@@ -325,6 +328,17 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         vk::uploadImage(context, *depth, std::as_bytes(std::span(linear)), hostDepthReadable());
     }
     std::vector<glm::mat4> shadowVps = shadowMatrices(lightProjection, c.shadow);
+    if (options.turnLayersDegrees != 0.0 && lightProjection.faces == 6) {
+        const glm::dvec3 l = s.light.position;
+        const glm::dmat4 turn =
+            glm::translate(glm::dmat4(1.0), l) *
+            glm::rotate(glm::dmat4(1.0), glm::radians(options.turnLayersDegrees),
+                        glm::normalize(glm::dvec3(1, 2, 3))) *
+            glm::translate(glm::dmat4(1.0), -l);
+        for (glm::mat4& vp : shadowVps) {
+            vp = glm::mat4(glm::dmat4(vp) * turn);
+        }
+    }
     std::unique_ptr<vk::Image> shadow;
     if (s.hasGeometry() && options.distanceShadow) {
         shadow = distanceShadowMap(context, gpu, lightProjection);
@@ -668,6 +682,29 @@ TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutAddsNoError) {
         // step does (window_room: 4.3e-5 with it, 1.4e-5 without).
         EXPECT_LE(diff.relativeL1, viaDepth.relativeL1 * (1.0 + 1e-6)) << name;
         EXPECT_LT(diff.relativeL1, kDistanceMapBound) << name;
+    }
+}
+
+// A point light's host map whose six layers are not volshadow's faces: each face is drawn
+// only with the host layers that can supply it (18 to 26 draws of 36 for turned layers,
+// host_shadow_coverage_test), and the pixels stay those of the aligned map but for the
+// resampling of a differently oriented grid.
+TEST_F(HostApi, APointLightsTurnedHostLayersGiveTheAlignedPixels) {
+    const scene::Scene s = shipped("window_room.gltf");
+    const HostFrame aligned = renderThroughHost(context(), s, {"d32"}, raymarchSettings());
+    for (double degrees : {30.0, 45.0}) {
+        SCOPED_TRACE(degrees);
+        const HostFrame turned = renderThroughHost(context(), s, {"d32"}, raymarchSettings(),
+                                                   {.turnLayersDegrees = degrees});
+        const ImageDiff d = compareImages(turned.scatter, aligned.scatter);
+        // Measured 1.9e-2 and 1.5e-2 rel. L1 (max 0.036, 0.040), the same with every layer
+        // drawn for every face: shadow edges move by up to a texel of the 256 map between
+        // the two grids. Bounds with 30% and 50% headroom; a face left without a layer it
+        // needs sees no occluder there (light leaks: 3.5e-2 and 0.12 rel. L1 with each face
+        // given only the host layer of its own index).
+        EXPECT_LT(d.relativeL1, 2.5e-2);
+        EXPECT_LT(d.maxAbs, 0.06);
+        EXPECT_EQ(d.nonFiniteA, 0u);
     }
 }
 

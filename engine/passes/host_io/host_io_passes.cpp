@@ -50,7 +50,8 @@ fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& res
 fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& resources,
                                     const scene::LightProjection& projection, uint32_t size,
                                     fg::ImageHandle hostShadow, const fg::Access& hostUse,
-                                    bool layered, VkBuffer uniforms, fg::ImageHandle target) {
+                                    const std::array<uint32_t, 6>& layersOfFace, VkBuffer uniforms,
+                                    fg::ImageHandle target) {
     fg::ImageHandle map = target;
     for (uint32_t face = 0; face < projection.faces; ++face) {
         const std::string name =
@@ -69,8 +70,8 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                 axes = {glm::vec4(glm::vec3(f.s), 0.0f), glm::vec4(glm::vec3(f.t), 0.0f),
                         glm::vec4(glm::vec3(f.m), 0.0f), glm::vec4(0.0f)};
             }
-            const uint32_t hostLayers = layered ? 6 : 1;
-            return [&resources, hostShadow, axes, hostLayers, uniforms,
+            const uint32_t layers = layersOfFace[face];
+            return [&resources, hostShadow, axes, layers, uniforms,
                     layout = hostUse.layout](fg::PassContext& ctx) {
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
                     {.fragmentShader = "host/host_shadow.frag",
@@ -82,8 +83,12 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                      .pushConstantBytes = sizeof(HostFaceParams)});
                 VkCommandBuffer cmd = ctx.commandBuffer();
                 pipeline.bind(cmd);
-                // One draw per host layer, each through a 2D view of it.
-                for (uint32_t layer = 0; layer < hostLayers; ++layer) {
+                // One draw per host layer that can supply the face, each through a 2D view of
+                // it; the texels no drawn layer holds keep the clear (no occluder).
+                for (uint32_t layer = 0; layer < 6; ++layer) {
+                    if ((layers & (1u << layer)) == 0) {
+                        continue;
+                    }
                     vk::DescriptorWrites writes;
                     writes.uniformBuffer(0, resources.frameUniforms, 0,
                                          resources.frameUniformBytes);

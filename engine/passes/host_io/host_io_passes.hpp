@@ -6,6 +6,9 @@
 //   host composite colour = colour * transmittance + in-scattering, blended into its target
 // See engine/passes/host_io/README.md.
 
+#include <array>
+#include <cstdint>
+
 #include <vulkan/vulkan_core.h>
 
 #include "fg/frame_graph.hpp"
@@ -22,12 +25,15 @@ fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& res
                                  const fg::Access& hostUse, const HostDepthParams& params);
 
 /// The host's shadow map resampled into volshadow's layout `projection` at side `size`, into
-/// `target` (shadowMapDesc) or a new transient; `uniforms` holds the HostShadowParams,
-/// `layered` says the host map has six layers. Returns the map, ready to be sampled.
+/// `target` (shadowMapDesc) or a new transient; `uniforms` holds the HostShadowParams. Face f
+/// of volshadow's map draws the host layers set in layersOfFace[f] (bit k: layer k; a host
+/// map of one layer: bit 0), one draw each (hostLayersOfEachFace says which can supply it).
+/// Returns the map, ready to be sampled.
 fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& resources,
                                     const scene::LightProjection& projection, uint32_t size,
                                     fg::ImageHandle hostShadow, const fg::Access& hostUse,
-                                    bool layered, VkBuffer uniforms, fg::ImageHandle target = {});
+                                    const std::array<uint32_t, 6>& layersOfFace, VkBuffer uniforms,
+                                    fg::ImageHandle target = {});
 
 /// Writes the host's scatter and transmittance images (format `format`), the scatter's alpha
 /// as `alpha` says; without `scatter` (no medium) it clears them to 0 and 1.
