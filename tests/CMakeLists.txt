@@ -130,6 +130,13 @@ add_test(NAME viewer.xvfb_script
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/viewer-work")
 set_tests_properties(viewer.xvfb_script PROPERTIES LABELS "gpu;viewer" ENVIRONMENT "${gpu_env}"
   TIMEOUT 300)
+# The viewer driven by key presses (xdotool through XTEST): tests/viewer/viewer_keys_test.sh.
+add_test(NAME viewer.xvfb_keys
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+          bash "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_keys_test.sh" $<TARGET_FILE:volshadow>
+          "${CMAKE_CURRENT_BINARY_DIR}/viewer-keys-work")
+set_tests_properties(viewer.xvfb_keys PROPERTIES LABELS "gpu;viewer" ENVIRONMENT "${gpu_env}"
+  TIMEOUT 300)
 
 # Formatting is checked, not hoped for.
 add_test(NAME lint.clang_format

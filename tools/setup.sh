@@ -13,7 +13,7 @@ packages=(
   libeigen3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-tidy clang-format graphviz
-  xvfb xauth
+  xvfb xauth xdotool
   nodejs npm
 )
 

@@ -1,5 +1,6 @@
 #include "viewer/input.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <GLFW/glfw3.h>
@@ -13,6 +14,9 @@ namespace {
 
 // Radians the view turns per pixel dragged.
 constexpr double kTurnPerPixel = 0.005;
+
+// Seconds of flight one frame moves at most.
+constexpr double kLongestFlyStep = 1.0 / 15.0;
 
 bool held(Window& window, int key) {
     return glfwGetKey(window.handle(), key) == GLFW_PRESS;
@@ -90,7 +94,10 @@ InputActions Input::apply(Window& window, bool mouseTaken, bool keysTaken, doubl
             move.y = double(held(window, GLFW_KEY_E)) - double(held(window, GLFW_KEY_Q));
             move.z = double(held(window, GLFW_KEY_W)) - double(held(window, GLFW_KEY_S));
             if (move != glm::dvec3(0.0)) {
-                camera.fly(move, seconds);
+                // A frame's step, not its whole interval: a frame that waited on shader
+                // compiles (lavapipe: up to a second) would otherwise jump the camera a
+                // scene radius at once. Below 15 fps flying slows with the frame rate.
+                camera.fly(move, std::min(seconds, kLongestFlyStep));
             }
         }
         if (pressed(window, GLFW_KEY_TAB)) {

@@ -57,6 +57,11 @@ Window::Window(uint32_t width, uint32_t height, const std::string& title) {
         glfwTerminate();
         fail("view: cannot open a {}x{} window: {}", width, height, why);
     }
+    // Keys and buttons are polled once a frame (viewer/input.cpp); at lavapipe's few frames
+    // a second a tap falls between two polls and was lost. Sticky, a press reads as pressed
+    // at the next poll even when the key is already up again.
+    glfwSetInputMode(window_, GLFW_STICKY_KEYS, GLFW_TRUE);
+    glfwSetInputMode(window_, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
     glfwSetScrollCallback(window_, onScroll);
 }
 
