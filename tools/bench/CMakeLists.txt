@@ -1,6 +1,8 @@
-# volshadow-bench: min-max against ray marching at equal error (docs/results.md). A program to
+# volshadow-bench: min-max against ray marching at equal error (docs/results.md), and its sweep
+# subcommand, error against time over every knob (docs/accuracy-vs-time.md). A program to
 # run by hand, not a test: it takes minutes on lavapipe and its output is a measurement.
-add_executable(volshadow-bench main.cpp bench.cpp report.cpp)
+add_executable(volshadow-bench main.cpp bench.cpp report.cpp cli_support.cpp sweep_plan.cpp sweep.cpp
+  sweep_report.cpp sweep_command.cpp)
 target_compile_definitions(volshadow-bench PRIVATE
   VOLSHADOW_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(volshadow-bench PRIVATE volshadow_engine CLI11::CLI11 volshadow_warnings)

@@ -17,6 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+}  // namespace
+
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -33,13 +35,9 @@ MethodTiming summarise(std::vector<vk::PassTime> passes) {
     return timing;
 }
 
-/// relative L1 of `image` against `reference`; a NaN or infinity anywhere makes it +inf, which
-/// no error target accepts.
 double relativeError(const FloatImage& image, const FloatImage& reference) {
     return compareImages(image, reference).relativeL1;
 }
-
-}  // namespace
 
 bool isScatterPass(const std::string& name) {
     return name == "rectify" || name.starts_with("minmax level ") || name == "minmax merge" ||

@@ -4,12 +4,14 @@
 // time of both at the timing resolution; beside them incremental integration's error and CPU
 // time.
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "image/float_image.hpp"
 #include "render/renderer.hpp"
 #include "vk/gpu_timer.hpp"
 
@@ -79,6 +81,16 @@ struct SceneResult {
 /// The passes counted as the scattering part: min-max's rectify .. epipole march (levels and
 /// prefix sums included) and the ray march. Shadow map, camera and composite are not.
 bool isScatterPass(const std::string& name);
+
+/// Wall seconds since `start`, for the progress lines and for planning runs.
+double secondsSince(std::chrono::steady_clock::time_point start);
+
+/// The frame and scattering ms of a frame's per-pass times (the passes kept).
+MethodTiming summarise(std::vector<vk::PassTime> passes);
+
+/// Relative L1 of `image` against `reference`; a NaN or infinity anywhere makes it +inf, which
+/// no error target accepts.
+double relativeError(const FloatImage& image, const FloatImage& reference);
 
 /// Progress lines for a person watching a run of several minutes.
 using LogFn = std::function<void(const std::string&)>;

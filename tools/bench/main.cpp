@@ -1,12 +1,10 @@
 // volshadow-bench: min-max against ray marching at equal error on every shipped scene, on one
-// device in one run. See docs/results.md, "Min-max against ray marching at equal error".
+// device in one run (docs/results.md, "Min-max against ray marching at equal error"); and
+// `volshadow-bench sweep`, error against time over every knob (docs/accuracy-vs-time.md).
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,21 +13,20 @@
 #include <CLI/CLI.hpp>
 
 #include "bench.hpp"
+#include "cli_support.hpp"
 #include "core/atomic_write.hpp"
 #include "core/error.hpp"
 #include "minmax/incremental_integration.hpp"
 #include "render/render_settings.hpp"
 #include "report.hpp"
+#include "sweep_command.hpp"
 #include "vk/context.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitError = 1;
-constexpr int kExitUsage = 2;
-
-constexpr std::array<const char*, 5> kShippedScenes = {"colonnade", "window_room", "projector",
-                                                       "canopy", "unshadowed"};
+using vs::bench::kExitError;
+using vs::bench::kExitOk;
+using vs::bench::kExitUsage;
 
 struct Options {
     std::string scenes = VOLSHADOW_SCENES_DIR;
@@ -43,41 +40,6 @@ struct Options {
     std::string device;
 };
 
-uint32_t parseSide(std::string_view text, const std::string& flag, const std::string& whole) {
-    uint32_t value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || value == 0) {
-        vs::fail("{} {}: expected WIDTHxHEIGHT, e.g. 512x512", flag, whole);
-    }
-    return value;
-}
-
-vs::bench::Size parseSize(const std::string& text, const std::string& flag) {
-    const size_t x = text.find('x');
-    if (x == std::string::npos) {
-        vs::fail("{} {}: expected WIDTHxHEIGHT, e.g. 512x512", flag, text);
-    }
-    const std::string_view view = text;
-    return {parseSide(view.substr(0, x), flag, text), parseSide(view.substr(x + 1), flag, text)};
-}
-
-/// The 1-minute load average from /proc/loadavg, or -1 where there is none.
-double loadAverage() {
-    std::ifstream file("/proc/loadavg");
-    double load = -1.0;
-    return file >> load ? load : -1.0;
-}
-
-std::string commandLine(int argc, char** argv) {
-    std::string out;
-    for (int i = 0; i < argc; ++i) {
-        const std::string arg = argv[i];
-        const bool quote = arg.empty() || arg.find_first_of(" \t'\"$") != std::string::npos;
-        out += (i > 0 ? " " : "") + (quote ? "'" + arg + "'" : arg);
-    }
-    return out;
-}
-
 /// The scenes to run, shipped order kept; --only takes "colonnade" or "colonnade.gltf".
 std::vector<std::string> selectScenes(const std::vector<std::string>& only) {
     std::vector<std::string> wanted;
@@ -85,16 +47,13 @@ std::vector<std::string> selectScenes(const std::vector<std::string>& only) {
         if (name.ends_with(".gltf")) {
             name.resize(name.size() - 5);
         }
-        if (std::find(kShippedScenes.begin(), kShippedScenes.end(), name) == kShippedScenes.end()) {
-            vs::fail(
-                "--only {}: not a shipped scene (colonnade, window_room, projector, canopy, "
-                "unshadowed)",
-                name);
+        if (!vs::bench::isShippedScene(name)) {
+            vs::fail("--only {}: not a shipped scene ({})", name, vs::bench::shippedSceneList());
         }
         wanted.push_back(name);
     }
     std::vector<std::string> scenes;
-    for (const char* name : kShippedScenes) {
+    for (const char* name : vs::bench::kShippedScenes) {
         if (wanted.empty() || std::find(wanted.begin(), wanted.end(), name) != wanted.end()) {
             scenes.emplace_back(name);
         }
@@ -111,10 +70,10 @@ int run(const Options& o, const std::string& command) {
     }
     vs::bench::RunInfo info;
     info.command = command;
-    info.loadAtStart = loadAverage();
+    info.loadAtStart = vs::bench::loadAverage();
     info.cpus = std::thread::hardware_concurrency();
-    info.config.errorSize = parseSize(o.errorSize, "--error-size");
-    info.config.timingSize = parseSize(o.size, "--size");
+    info.config.errorSize = vs::bench::parseSize(o.errorSize, "--error-size");
+    info.config.timingSize = vs::bench::parseSize(o.size, "--size");
     info.config.shadowSize = o.shadowSize;
     info.config.frames = o.frames;
     if (o.threads == 0 || o.threads > vs::minmax::kMaxCpuThreads) {
@@ -146,7 +105,7 @@ int run(const Options& o, const std::string& command) {
     for (const std::filesystem::path& file : files) {
         results.push_back(vs::bench::measureScene(context, file, info.config, log));
     }
-    info.loadAtEnd = loadAverage();
+    info.loadAtEnd = vs::bench::loadAverage();
     fmt::print("{}", vs::bench::markdownReport(info, results));
     if (!o.json.empty()) {
         vs::writeTextFileAtomically(o.json, vs::bench::jsonReport(info, results));
@@ -183,13 +142,19 @@ int parseAndRun(int argc, char** argv) {
     app.add_option("--device", o.device,
                    "Vulkan device by index or name substring (default lavapipe; also "
                    "VOLSHADOW_DEVICE)");
+    const vs::bench::SweepCommand sweep = vs::bench::addSweepCommand(app);
+    app.require_subcommand(0, 1);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? kExitOk : kExitUsage;
     }
-    return run(o, commandLine(argc, argv));
+    const std::string command = vs::bench::commandLine(argc, argv);
+    if (sweep.command->parsed()) {
+        return sweep.run(command);
+    }
+    return run(o, command);
 }
 
 }  // namespace

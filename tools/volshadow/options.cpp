@@ -41,6 +41,27 @@ std::map<std::string, std::string>& flagsByField() {
     return flags;
 }
 
+/// --quality's help: each preset and what it sets for each method.
+std::string qualityHelp() {
+    std::string help =
+        "draft | balanced | high: settings picked on the measured accuracy-vs-time fronts of "
+        "the shipped scenes, about 5%, 1% and 0.3% error (docs/accuracy-vs-time.md has what each "
+        "measured); a flag given explicitly wins over the preset.";
+    for (const render::Quality quality : render::kQualities) {
+        help += fmt::format("\n  {}:", render::toString(quality));
+        for (const render::Method method :
+             {render::Method::Minmax, render::Method::Raymarch, render::Method::Incremental,
+              render::Method::Reference}) {
+            help += fmt::format(" {} {};", render::toString(method),
+                                render::describeQuality(render::qualitySettings(method, quality)));
+        }
+    }
+    return help;
+}
+
+/// The flags a preset sets, for their help: their default comes from --quality.
+const char* const kFromQuality = " (default: the --quality preset's)";
+
 }  // namespace
 
 std::string flagFor(const std::string& flag, const std::string& field,
@@ -61,23 +82,26 @@ std::string inFlagTerms(const vs::Error& error) {
 }
 
 void addCommonOptions(CLI::App& command, CommonOptions& o) {
+    o.command = &command;
     command.add_option("scene", o.scenePath,
                        "glTF 2.0 scene (.gltf or .glb); default: the built-in colonnade scene");
     command.add_option(flagFor("--size", "size"), o.size, "output size WIDTHxHEIGHT")
         ->capture_default_str();
     command
         .add_option("--method", o.method,
-                    "raymarch | reference | minmax | incremental (incremental integration on "
-                    "the CPU, on min-max's rectified map and tables)")
+                    "minmax (the 1D min-max mipmap method) | raymarch (brute force) | reference "
+                    "(CPU) | incremental (incremental integration on the CPU, on min-max's "
+                    "rectified map and tables)")
         ->check(CLI::IsMember({"raymarch", "reference", "minmax", "incremental"}))
         ->capture_default_str();
-    command
-        .add_option(flagFor("--steps", "steps"), o.settings.steps, "ray-march steps per camera ray")
+    command.add_option("--quality", o.quality, qualityHelp())
+        ->check(CLI::IsMember({"draft", "balanced", "high"}))
         ->capture_default_str();
-    command
-        .add_option(flagFor("--shadow-size", "shadowSize"), o.settings.shadowSize,
-                    "shadow map side in texels (each cube face for a point light)")
-        ->capture_default_str();
+    command.add_option(flagFor("--steps", "steps"), o.settings.steps,
+                       "ray-march steps per camera ray" + std::string(kFromQuality));
+    command.add_option(
+        flagFor("--shadow-size", "shadowSize"), o.settings.shadowSize,
+        "shadow map side in texels (each cube face for a point light)" + std::string(kFromQuality));
     command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
         ->check(CLI::IsMember({"fragment", "compute"}))
         ->capture_default_str();
@@ -103,18 +127,17 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     minmax::MinmaxSettings& m = o.settings.minmax;
     command
         .add_option(flagFor("--slices", "minmax.slices"), m.slices,
-                    "rows of the rectified shadow map (epipolar slices), <= 4096")
-        ->capture_default_str()
+                    "rows of the rectified shadow map (epipolar slices), <= 4096" +
+                        std::string(kFromQuality))
         ->group(mm);
     command
         .add_option(flagFor("--columns", "minmax.columns"), m.columns,
-                    "light-angle columns of the rectified map, <= 4095")
-        ->capture_default_str()
+                    "light-angle columns of the rectified map, <= 4095" + std::string(kFromQuality))
         ->group(mm);
     command
         .add_option(flagFor("--terms", "minmax.terms"), m.terms,
-                    "SVD terms N of the scattering tables; 0 = choose from --error-target")
-        ->capture_default_str()
+                    "SVD terms N of the scattering tables; 0 = choose from --error-target" +
+                        std::string(kFromQuality))
         ->group(mm);
     command
         .add_option(flagFor("--error-target", "minmax.errorTarget"), m.errorTarget,
@@ -124,14 +147,14 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command
         .add_option(flagFor("--svd-grid", "minmax.gridBeta", "minmax.gridGamma"), m.gridBeta,
                     "SVD sampling grid side (beta x gamma); 0 = from |g|: 64 up to 0.5, 128 up "
-                    "to 0.8, 256 above")
-        ->capture_default_str()
+                    "to 0.8, 256 above" +
+                        std::string(kFromQuality))
         ->group(mm)
         ->each([&m](const std::string&) { m.gridGamma = m.gridBeta; });
     command
         .add_option(flagFor("--epipole-angle", "minmax.epipoleAngle"), m.epipoleAngle,
-                    "radians: pixels this close to the epipole or anti-epipole are ray-marched")
-        ->capture_default_str()
+                    "radians: pixels this close to the epipole or anti-epipole are ray-marched" +
+                        std::string(kFromQuality))
         ->group(mm);
     command
         .add_option(flagFor("--min-ray-span", "minmax.minRaySpan"), m.minRaySpan,
@@ -223,6 +246,24 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
             : o.aov == "transmittance" ? render::Aov::Transmittance
                                        : render::Aov::Final;
     s.referenceExact = o.referenceVisibility == "exact";
+    // The preset fills what the command line left alone.
+    render::QualitySettings preset =
+        render::qualitySettings(s.method, *render::qualityNamed(o.quality));
+    const auto given = [&o](const char* flag) {
+        return o.command != nullptr && o.command->get_option(flag)->count() > 0;
+    };
+    for (auto [flag, field] :
+         {std::pair{"--shadow-size", &preset.shadowSize}, std::pair{"--steps", &preset.steps},
+          std::pair{"--slices", &preset.slices}, std::pair{"--columns", &preset.columns},
+          std::pair{"--terms", &preset.terms}, std::pair{"--svd-grid", &preset.svdGrid}}) {
+        if (given(flag)) {
+            field->reset();
+        }
+    }
+    if (given("--epipole-angle")) {
+        preset.epipoleAngle.reset();
+    }
+    render::applyQuality(s, preset);
     render::validateSettings(s);
     return s;
 }

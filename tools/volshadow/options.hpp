@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
+#include "render/quality.hpp"
 #include "render/render_settings.hpp"
 #include "scene/overrides.hpp"
 #include "scene/scene.hpp"
@@ -19,7 +20,9 @@ namespace vs::cli {
 struct CommonOptions {
     std::string scenePath;  ///< empty: the built-in default scene
     std::string size = "512x384";
-    std::string method = "raymarch";
+    /// The product's method by default; the brute force is --method raymarch.
+    std::string method = "minmax";
+    std::string quality = render::toString(render::kDefaultQuality);
     std::string path = "fragment";
     std::string aov = "final";
     std::string referenceVisibility = "shadow-map";
@@ -32,6 +35,9 @@ struct CommonOptions {
     bool noMedium = false;
     std::string light;                   ///< --light point|spot|directional; empty: none
     std::optional<uint32_t> lightIndex;  ///< --light-index
+    /// The command the flags were added to: resolveSettings asks it which flags were given,
+    /// since a flag given explicitly wins over the --quality preset.
+    CLI::App* command = nullptr;
 };
 
 /// Registers that `flag` sets the API field `field` (and `otherField`) and returns `flag`.
@@ -44,7 +50,8 @@ std::string inFlagTerms(const vs::Error& error);
 /// Adds the shared flags to `command`, documented for --help.
 void addCommonOptions(CLI::App& command, CommonOptions& options);
 
-/// Turns the parsed strings into settings; throws vs::Error naming the flag.
+/// Turns the parsed strings into settings: the --quality preset of the method (what
+/// render/quality.hpp sets), then every flag given explicitly. Throws vs::Error naming the flag.
 render::RenderSettings resolveSettings(CommonOptions& options);
 
 /// Loads the scene (or the built-in one), settles its camera (framed for the image `settings`

@@ -1,0 +1,96 @@
+#include "render/quality.hpp"
+
+#include <fmt/format.h>
+
+namespace vs::render {
+
+namespace {
+
+/// The shadow map of each quality, shared by every method so that images of one quality are
+/// compared on one map (the reference's error is measured on the method's own map).
+uint32_t shadowSizeFor(Quality quality) {
+    switch (quality) {
+        case Quality::Draft:
+            return 512;
+        case Quality::Balanced:
+            return 1024;
+        case Quality::High:
+            return 2048;
+    }
+    return 1024;
+}
+
+}  // namespace
+
+const char* toString(Quality quality) {
+    switch (quality) {
+        case Quality::Draft:
+            return "draft";
+        case Quality::Balanced:
+            return "balanced";
+        case Quality::High:
+            return "high";
+    }
+    return "?";
+}
+
+std::optional<Quality> qualityNamed(std::string_view name) {
+    for (const Quality quality : kQualities) {
+        if (name == toString(quality)) {
+            return quality;
+        }
+    }
+    return std::nullopt;
+}
+
+QualitySettings qualitySettings(Method method, Quality quality) {
+    QualitySettings q;
+    q.shadowSize = shadowSizeFor(quality);
+    switch (method) {
+        case Method::Reference:
+            break;
+        case Method::Raymarch:
+            q.steps = quality == Quality::Draft ? 64 : quality == Quality::Balanced ? 256 : 1024;
+            break;
+        case Method::Minmax:
+        case Method::Incremental:
+            q.slices = quality == Quality::Draft ? 256 : quality == Quality::Balanced ? 1024 : 2048;
+            q.columns = *q.slices;
+            q.terms = quality == Quality::Draft ? 2 : quality == Quality::Balanced ? 4 : 6;
+            break;
+    }
+    return q;
+}
+
+std::string describeQuality(const QualitySettings& preset) {
+    std::string out;
+    const auto add = [&out](const char* what, const auto& value) {
+        if (value) {
+            out += fmt::format("{}{} {}", out.empty() ? "" : ", ", what, *value);
+        }
+    };
+    add("steps", preset.steps);
+    add("slices", preset.slices);
+    add("columns", preset.columns);
+    add("terms", preset.terms);
+    add("SVD grid", preset.svdGrid);
+    add("epipole angle", preset.epipoleAngle);
+    add("shadow map", preset.shadowSize);
+    return out;
+}
+
+void applyQuality(RenderSettings& settings, const QualitySettings& preset) {
+    settings.shadowSize = preset.shadowSize.value_or(settings.shadowSize);
+    settings.steps = preset.steps.value_or(settings.steps);
+    minmax::MinmaxSettings& m = settings.minmax;
+    m.slices = preset.slices.value_or(m.slices);
+    m.columns = preset.columns.value_or(m.columns);
+    m.terms = preset.terms.value_or(m.terms);
+    if (preset.svdGrid) {
+        m.gridBeta = *preset.svdGrid;
+        m.gridGamma = *preset.svdGrid;
+    }
+    m.epipoleAngle = preset.epipoleAngle.value_or(m.epipoleAngle);
+}
+
+}  // namespace vs::render
