@@ -34,6 +34,7 @@ struct SweepOptions {
     bool dense = false;
     bool noGrid = false;
     bool noPresets = false;
+    bool presetsOnly = false;
     bool list = false;
     std::string device;
 };
@@ -122,6 +123,10 @@ int runSweep(const SweepOptions& o, const std::string& commandLine) {
     }
     knobs.grid = !o.noGrid;
     knobs.presets = !o.noPresets;
+    knobs.presetsOnly = o.presetsOnly;
+    if (o.presetsOnly && o.noPresets) {
+        fail("--presets-only and --no-presets: nothing would be measured");
+    }
     knobs.methods = parseMethods(o.methods);
     info.knobs = describeKnobs(knobs);
 
@@ -234,6 +239,9 @@ SweepCommand addSweepCommand(CLI::App& app) {
                       "denser default lists (about three times the points: hours, not minutes)");
     command->add_flag("--no-grid", o->noGrid, "each knob alone only, no joint grid");
     command->add_flag("--no-presets", o->noPresets, "leave out the --quality presets' points");
+    command->add_flag("--presets-only", o->presetsOnly,
+                      "only the --quality presets' points (what docs/accuracy-vs-time.md's "
+                      "preset table quotes)");
     command->add_option("--methods", o->methods, "minmax, raymarch, incremental (default all)")
         ->delimiter(',')
         ->allow_extra_args(false);

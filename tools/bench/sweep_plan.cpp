@@ -291,6 +291,12 @@ SweepKnobs defaultKnobs(bool dense) {
 
 std::vector<SweepPoint> planSweep(const SweepKnobs& knobs, const SceneTraits& traits) {
     Planner planner(knobs, traits);
+    if (knobs.presetsOnly) {
+        for (const Method method : knobs.methods) {
+            planner.presets(method);
+        }
+        return planner.take();
+    }
     for (const Method method : {Method::Minmax, Method::Raymarch, Method::Incremental}) {
         if (planner.wants(method)) {
             planner.add(method, "default", RenderSettings{}, "default", 0.0);

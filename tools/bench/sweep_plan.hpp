@@ -26,6 +26,8 @@ struct SweepKnobs {
     bool grid = true;  ///< the joint grids too, not only one knob at a time
     /// Add a point per quality preset and method (render/quality.hpp), knob "preset:NAME".
     bool presets = true;
+    /// Only the presets' points: none of the lists (to measure changed presets alone).
+    bool presetsOnly = false;
     std::vector<render::Method> methods{render::Method::Minmax, render::Method::Raymarch,
                                         render::Method::Incremental};
 
