@@ -112,6 +112,20 @@ add_test(NAME cli.volshadow
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 set_tests_properties(cli.volshadow PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
 
+# Debian's interpreter first: it is the one that sees python3-matplotlib (tools/setup.sh); a
+# python3 earlier on PATH (pyenv, a venv) may lack it.
+find_program(VOLSHADOW_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(VOLSHADOW_PYTHON python3 REQUIRED)
+# The Pareto front and speed-up computation of tools/plots on a synthetic sweep.
+add_test(NAME unit.pareto
+  COMMAND "${VOLSHADOW_PYTHON}" "${PROJECT_SOURCE_DIR}/tools/plots/test_pareto.py")
+set_tests_properties(unit.pareto PROPERTIES LABELS unit)
+# volshadow-bench sweep: bad input, its plan, a small real sweep of a bare glTF and its figure.
+add_test(NAME cli.bench_sweep
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_sweep_test.sh" $<TARGET_FILE:volshadow-bench>
+          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/bench-sweep-work" "${VOLSHADOW_PYTHON}")
+set_tests_properties(cli.bench_sweep PROPERTIES LABELS gpu ENVIRONMENT "${gpu_env}" TIMEOUT 300)
+
 # The example host engine (examples/host_engine) built against volshadow installed to a
 # temporary prefix, run with validation, its images compared with `volshadow render`'s.
 add_test(NAME example.host_engine

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-tidy clang-format graphviz
   xvfb xauth
+  python3-matplotlib
   nodejs npm
 )
 

@@ -35,17 +35,17 @@ no_file() {  # no_file NAME PATH
     fi
 }
 
-expect "render default scene" 0 "" -- "$bin" render --validate --size 32x24 --steps 16 --shadow-size 64 -o "$work/ok.exr" --timings "$work/t.json"
+expect "render default scene" 0 "" -- "$bin" render --method raymarch --validate --size 32x24 --steps 16 --shadow-size 64 -o "$work/ok.exr" --timings "$work/t.json"
 checks=$((checks + 1))
 [ -s "$work/ok.exr" ] && grep -q '"total_ms"' "$work/t.json" && echo "ok   outputs written" || { echo "FAIL outputs"; failures=$((failures + 1)); }
-expect "render shipped scene as png" 0 "" -- "$bin" render "$src/scenes/window_room.gltf" --validate --size 24x16 --steps 8 --shadow-size 32 -o "$work/ok.png"
+expect "render shipped scene as png" 0 "" -- "$bin" render "$src/scenes/window_room.gltf" --method raymarch --validate --size 24x16 --steps 8 --shadow-size 32 -o "$work/ok.png"
 expect "missing scene" 1 "nope\.gltf" -- "$bin" render "$work/nope.gltf" -o "$work/missing.exr"
 no_file "no output for a missing scene" "$work/missing.exr"
 printf '{"asset": {"version": "2.0"}, "nodes": [{"children": [0]}], "scenes": [{"nodes": [0]}]}' > "$work/loop.gltf"
 expect "node loop refused" 1 "loop\.gltf" -- "$bin" render "$work/loop.gltf" -o "$work/loop.exr"
 no_file "no output for a node loop" "$work/loop.exr"
 expect "unknown extension" 1 "\.tiff" -- "$bin" render -o "$work/out.tiff"
-expect "unwritable directory" 1 "missing-dir" -- "$bin" render --size 8x8 --steps 4 --shadow-size 16 -o "$work/missing-dir/out.exr"
+expect "unwritable directory" 1 "missing-dir" -- "$bin" render --method raymarch --size 8x8 --steps 4 --shadow-size 16 -o "$work/missing-dir/out.exr"
 expect "bad size" 1 "--size" -- "$bin" render --size 0x10 -o "$work/bad.exr"
 expect "bad g override" 1 "--g 1\.5: \|g\| must be < 1" -- "$bin" render --g 1.5 -o "$work/g.exr"
 no_file "no output for a bad override" "$work/g.exr"
@@ -59,14 +59,21 @@ expect "incremental refuses --threads 0" 1 "--threads 0" -- "$bin" render --meth
 no_file "no output for a bad --threads" "$work/inc0.exr"
 expect "malformed flag" 2 "" -- "$bin" render --steps many -o "$work/x.exr"
 expect "no subcommand" 2 "" -- "$bin"
-expect "graph prints passes" 0 "raymarch" -- "$bin" graph --size 16x16
+expect "graph prints passes" 0 "raymarch" -- "$bin" graph --method raymarch --size 16x16
 expect "graph --dot" 0 "digraph" -- "$bin" graph --dot --size 16x16
+# The product's method and the balanced preset are the default (render/quality.hpp); a flag
+# given explicitly wins over the preset, and the note on stderr leaves it out.
+expect "graph defaults to min-max" 0 "minmax scatter" -- "$bin" graph --size 16x16
+expect "the default is the balanced preset of minmax" 0 "--quality balanced \(minmax\): slices [0-9]+, columns" -- "$bin" graph --size 16x16
+expect "--quality draft sets the ray march's steps" 0 "--quality draft \(raymarch\): steps [0-9]+, shadow map [0-9]+$" -- "$bin" graph --method raymarch --quality draft --size 16x16
+expect "a flag given wins over the preset" 0 "--quality high \(raymarch\): shadow map [0-9]+$" -- "$bin" graph --method raymarch --quality high --steps 16 --size 16x16
+expect "--quality takes only the three presets" 2 "" -- "$bin" graph --quality ultra --size 16x16
 expect "shaders pass the DX9 profile" 0 "raymarch/raymarch_2d.frag" -- "$bin" shaders
 
 # Files as most glTF assets are (issue 13 item 5): no camera and no light, or several lights.
 box="$src/tests/data/scenes/box_on_plane.gltf"
 lights3="$src/tests/data/scenes/three_lights.gltf"
-small=(--size 32x24 --steps 16 --shadow-size 64)
+small=(--method raymarch --size 32x24 --steps 16 --shadow-size 64)
 expect "no light: the refusal names --light" 1 "box_on_plane\.gltf: no light: .*--light point\|spot\|directional" -- "$bin" render "$box" "${small[@]}" -o "$work/nolight.exr"
 no_file "no output without a light" "$work/nolight.exr"
 expect "--light spot frames and lights a bare model" 0 "no camera: framing the bounds" -- "$bin" render "$box" --light spot --sigma-s 0.2,0.2,0.2 --aov scatter --validate "${small[@]}" -o "$work/box_scatter.exr"

@@ -95,6 +95,42 @@ std::string describe(const SweepPoint& p) {
                        m.slices, m.columns, m.terms, m.gridBeta, m.epipoleAngle, s.shadowSize);
 }
 
+/// The error and the timing of one point into `row`.
+void measurePoint(render::Renderer& renderer, References& references, const SweepConfig& config,
+                  const SceneTraits& traits, SweepRow& row) {
+    render::RenderSettings s = row.point.settings;
+    s.threads = config.cpuThreads;
+    s.width = config.errorSize.width;
+    s.height = config.errorSize.height;
+    s.aov = render::Aov::Scatter;
+    // A scene without geometry has no shadow map: every shadow size is the same reference.
+    const FloatImage& sameMap = references.sameMap(
+        traits.hasShadowMap ? s.shadowSize : render::RenderSettings{}.shadowSize);
+    const FloatImage image = renderer.render(s).image;
+    row.errorSameMap = relativeError(image, sameMap);
+    row.errorExact = relativeError(image, references.exact());
+
+    // The timed frames render the final image, as measureScene's do.
+    s.width = config.timingSize.width;
+    s.height = config.timingSize.height;
+    s.aov = render::Aov::Final;
+    const render::FrameResult timed = renderer.render(s, config.frames);
+    row.gpu = summarise(timed.passes);
+    row.frameMs = row.gpu.frameMs;
+    row.scatterMs = row.gpu.scatterMs;
+    if (timed.incremental) {
+        row.scatterMs = timed.incremental->totalMs;
+        row.frameMs += timed.incremental->totalMs;
+        row.cpuMs = timed.incremental->cpuMs;
+        row.svdTerms = timed.incremental->terms;
+    }
+    if (timed.minmax) {
+        row.minmax = *timed.minmax;
+        row.minmax.status.clear();
+        row.svdTerms = timed.minmax->terms;
+    }
+}
+
 }  // namespace
 
 SceneTraits traitsOf(const scene::Scene& scene) {
@@ -118,6 +154,9 @@ SweepResult sweepScene(vk::Context& context, const scene::Scene& scene, const st
     render::Renderer marcher(context, scene);
     render::Renderer minmaxRenderer(context, scene);
     References references(marcher, config, name, result, log);
+    // Outside the points' refusals below: a black reference ends the scene's sweep.
+    (void)references.sameMap(render::RenderSettings{}.shadowSize);
+    (void)references.exact();
 
     for (size_t i = 0; i < points.size(); ++i) {
         const SweepPoint& point = points[i];
@@ -126,36 +165,15 @@ SweepResult sweepScene(vk::Context& context, const scene::Scene& scene, const st
         SweepRow row;
         row.point = point;
 
-        render::RenderSettings s = point.settings;
-        s.threads = config.cpuThreads;
-        s.width = config.errorSize.width;
-        s.height = config.errorSize.height;
-        s.aov = render::Aov::Scatter;
-        // A scene without geometry has no shadow map: every shadow size is the same reference.
-        const FloatImage& sameMap = references.sameMap(
-            result.traits.hasShadowMap ? s.shadowSize : render::RenderSettings{}.shadowSize);
-        const FloatImage image = renderer.render(s).image;
-        row.errorSameMap = relativeError(image, sameMap);
-        row.errorExact = relativeError(image, references.exact());
-
-        // The timed frames render the final image, as measureScene's do.
-        s.width = config.timingSize.width;
-        s.height = config.timingSize.height;
-        s.aov = render::Aov::Final;
-        const render::FrameResult timed = renderer.render(s, config.frames);
-        row.gpu = summarise(timed.passes);
-        row.frameMs = row.gpu.frameMs;
-        row.scatterMs = row.gpu.scatterMs;
-        if (timed.incremental) {
-            row.scatterMs = timed.incremental->totalMs;
-            row.frameMs += timed.incremental->totalMs;
-            row.cpuMs = timed.incremental->cpuMs;
-            row.svdTerms = timed.incremental->terms;
-        }
-        if (timed.minmax) {
-            row.minmax = *timed.minmax;
-            row.minmax.status.clear();
-            row.svdTerms = timed.minmax->terms;
+        try {
+            measurePoint(renderer, references, config, result.traits, row);
+        } catch (const vs::Error& e) {
+            // A setting valid in general that this scene's light cannot take (a coloured
+            // spot's per-row tables above the DX9 texture height): recorded, not fatal.
+            log(fmt::format("{}: [{}/{}] {} ({}): refused: {}", name, i + 1, points.size(),
+                            describe(point), point.knobs, e.what()));
+            result.refused.push_back({point, e.what()});
+            continue;
         }
         row.seconds = secondsSince(start);
         log(fmt::format(

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench.hpp"
@@ -49,6 +50,9 @@ struct SweepResult {
     std::vector<std::string> notes;  ///< what was added to the scene (a light, a fog)
     SceneTraits traits;
     std::vector<SweepRow> rows;
+    /// Points the renderer refused on this scene, with its message (a coloured spot light's
+    /// per-row tables cannot hold 2048 slices x 4 terms in a DX9-class texture, for one).
+    std::vector<std::pair<SweepPoint, std::string>> refused;
     std::map<uint32_t, double> referenceSeconds;  ///< per shadow size, the same-map reference
     double exactReferenceSeconds = 0.0;
     double seconds = 0.0;  ///< the whole scene

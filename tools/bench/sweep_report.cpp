@@ -97,6 +97,13 @@ std::string sweepJson(const SweepRunInfo& info, const SweepResult& result) {
         }
         points.push_back(std::move(point));
     }
+    nlohmann::json refused = nlohmann::json::array();
+    for (const auto& [point, message] : result.refused) {
+        refused.push_back({{"method", render::toString(point.method)},
+                           {"knobs", point.knobs},
+                           {"settings", settingsJson(point)},
+                           {"message", message}});
+    }
     nlohmann::json references = nlohmann::json::object();
     for (const auto& [size, seconds] : result.referenceSeconds) {
         references[fmt::format("{}", size)] = seconds;
@@ -128,7 +135,8 @@ std::string sweepJson(const SweepRunInfo& info, const SweepResult& result) {
         {"reference_seconds_by_shadow_size", references},
         {"exact_reference_seconds", result.exactReferenceSeconds},
         {"scene_seconds", result.seconds},
-        {"points", points}};
+        {"points", points},
+        {"refused", refused}};
     return json.dump(1) + "\n";
 }
 

@@ -264,6 +264,9 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
         preset.epipoleAngle.reset();
     }
     render::applyQuality(s, preset);
+    const std::string applied = render::describeQuality(preset);
+    fmt::print(stderr, "volshadow: --quality {} ({}): {}\n", o.quality, render::toString(s.method),
+               applied.empty() ? "every setting it has was given on the command line" : applied);
     render::validateSettings(s);
     return s;
 }
