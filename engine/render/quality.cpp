@@ -44,19 +44,29 @@ std::optional<Quality> qualityNamed(std::string_view name) {
 }
 
 QualitySettings qualitySettings(Method method, Quality quality) {
+    // Chosen on the fronts of docs/data/sweep (docs/accuracy-vs-time.md, "Presets"): the
+    // median same-map error over the five shipped scenes is near the preset's target.
     QualitySettings q;
     q.shadowSize = shadowSizeFor(quality);
     switch (method) {
         case Method::Reference:
             break;
         case Method::Raymarch:
-            q.steps = quality == Quality::Draft ? 64 : quality == Quality::Balanced ? 256 : 1024;
+            // 32 steps: 6% median; 256: 0.76%; 1024: 0.31% (projector's pattern 2.5%).
+            q.steps = quality == Quality::Draft ? 32 : quality == Quality::Balanced ? 256 : 1024;
             break;
         case Method::Minmax:
         case Method::Incremental:
-            q.slices = quality == Quality::Draft ? 256 : quality == Quality::Balanced ? 1024 : 2048;
-            q.columns = *q.slices;
-            q.terms = quality == Quality::Draft ? 2 : quality == Quality::Balanced ? 4 : 6;
+            // Draft is min-max's cheapest front point (about 1-2%; fewer slices, columns or
+            // terms cost as much, since the traversal and the fixed passes dominate). High
+            // keeps 1024 slices: a coloured spot light's per-row tables (projector) hold
+            // slices x 3 channels x ceil(terms / 4) rows in a 4096-texel texture, so 2048
+            // slices are refused there; the columns buy the accuracy instead.
+            q.slices = quality == Quality::Draft ? 256 : 1024;
+            q.columns = quality == Quality::Draft      ? 256
+                        : quality == Quality::Balanced ? 1024
+                                                       : 2048;
+            q.terms = quality == Quality::Draft ? 2 : 4;
             break;
     }
     return q;

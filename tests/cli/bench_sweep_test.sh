@@ -47,7 +47,7 @@ ray=(--methods raymarch --no-grid --no-presets --knob steps=8,16,256 --knob shad
 expect "ray-march plan: default + 2 steps + 1 map + 1 path" 0 "^colonnade: 5 points$" -- "$bin" sweep colonnade "${ray[@]}" --list
 expect "the default point merges its lists" 0 "raymarch default\+steps\+shadow-size\+path: " -- "$bin" sweep colonnade "${ray[@]}" --list
 expect "no shadow-map knob without geometry" 0 "^unshadowed: 4 points$" -- "$bin" sweep unshadowed "${ray[@]}" --list
-expect "the joint grid multiplies its lists" 0 "^colonnade: 9 points$" -- "$bin" sweep colonnade --methods raymarch --no-presets --knob steps=256 --knob shadow-size=1024 --knob path=fragment --knob grid.steps=8,16,256 --knob grid.raymarch-shadow-size=512,1024 --knob grid.path=fragment,compute --list
+expect "the joint grid multiplies its lists: 3 x 2 x 2, the default among them" 0 "^colonnade: 12 points$" -- "$bin" sweep colonnade --methods raymarch --no-presets --knob steps=256 --knob shadow-size=1024 --knob path=fragment --knob grid.steps=8,16,256 --knob grid.raymarch-shadow-size=512,1024 --knob grid.path=fragment,compute --list
 expect "presets only: three a method" 0 "^colonnade: 6 points$" -- "$bin" sweep colonnade --methods minmax,raymarch --presets-only --list
 expect "a directional light has no SVD knobs" 0 "^canopy: 1 points$" -- "$bin" sweep canopy --methods minmax --no-grid --no-presets --knob slices=1024 --knob columns=1024 --knob terms=2,3 --knob svd-grid=32 --knob epipole-angle=0.02 --knob shadow-size=1024 --list
 
@@ -57,14 +57,14 @@ small=(--size 32x32 --error-size 16x16 --frames 1 --no-grid --no-presets
     --knob slices=64 --knob columns=64 --knob terms=2 --knob svd-grid=32 --knob epipole-angle=0.02
     --knob shadow-size=256 --knob steps=8,32 --knob path=compute
     --knob incremental.slices=64 --knob incremental.columns=1024 --knob incremental.terms=4)
-expect "a sweep of a bare glTF model" 0 "box_on_plane: 14 points in" -- "$bin" sweep "$box" "${small[@]}" --out "$work/out"
+expect "a sweep of a bare glTF model" 0 "box_on_plane: 13 points in" -- "$bin" sweep "$box" "${small[@]}" --out "$work/out"
 expect "the sweep says what it added" 0 "no medium: the sweep adds a fog" -- cat "$work/out/box_on_plane.json"
 checks=$((checks + 1))
 if "$python" - "$work/out/box_on_plane.csv" "$work/out/box_on_plane.json" <<'PY'
 import csv, json, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 doc = json.load(open(sys.argv[2]))
-assert len(rows) == 14 == len(doc["points"]), (len(rows), len(doc["points"]))
+assert len(rows) == 13 == len(doc["points"]), (len(rows), len(doc["points"]))
 assert {r["method"] for r in rows} == {"minmax", "raymarch", "incremental"}
 for r in rows:
     for key in ("error_same_map", "error_exact", "frame_ms", "scatter_ms"):

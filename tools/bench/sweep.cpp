@@ -157,6 +157,25 @@ SweepResult sweepScene(vk::Context& context, const scene::Scene& scene, const st
     // Outside the points' refusals below: a black reference ends the scene's sweep.
     (void)references.sameMap(render::RenderSettings{}.shadowSize);
     (void)references.exact();
+    // One untimed frame per method at the timing size before its first point: a first run's
+    // single warm-up frame did not absorb it all (the first point of each method, the
+    // defaults, came out 1.3-2x slower than the same work measured later in the run).
+    for (const Method method : {Method::Minmax, Method::Raymarch, Method::Incremental}) {
+        for (const SweepPoint& point : points) {
+            if (point.method == method) {
+                render::RenderSettings s = point.settings;
+                s.threads = config.cpuThreads;
+                s.width = config.timingSize.width;
+                s.height = config.timingSize.height;
+                try {
+                    (void)(method == Method::Minmax ? minmaxRenderer : marcher).render(s, 1);
+                } catch (const vs::Error&) {
+                    // Refused: the point itself will say so.
+                }
+                break;
+            }
+        }
+    }
 
     for (size_t i = 0; i < points.size(); ++i) {
         const SweepPoint& point = points[i];

@@ -38,6 +38,18 @@ def default_shadow_size(points, method):
     return None
 
 
+SETTINGS = ("method", "path", "shadow_size", "steps", "slices", "columns", "terms", "svd_grid",
+            "epipole_angle")
+
+
+def same_settings(points, point):
+    """The point of `points` with `point`'s settings (every column SETTINGS names), or None."""
+    for p in points:
+        if all(p.get(k) == point.get(k) for k in SETTINGS):
+            return p
+    return None
+
+
 def candidates(points, method, error_key):
     """The points of `method` that the metric can rank. The same-map error cannot see the
     shadow map's resolution (the reference shares the map), so a smaller map would look free:

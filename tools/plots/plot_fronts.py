@@ -24,7 +24,7 @@ LABELS = {"minmax": "min-max (GPU)", "raymarch": "ray march (GPU)",
           "incremental": "incremental (CPU)"}
 METRIC_TITLES = {"error_same_map": "error vs reference on the same shadow map",
                  "error_exact": "error vs reference with exact visibility"}
-SUMMARY_TARGETS = (0.05, 0.01, 0.003)
+SUMMARY_TARGETS = (0.05, 0.02, 0.01, 0.005, 0.003)
 
 
 def percent(x):
@@ -67,12 +67,19 @@ def draw_scene(plt, ticker, name, points, presets, time_key, out_path):
             ax.plot([t for t, _, _ in fr], [100 * e for _, e, _ in fr], "-o", color=c, ms=3.5,
                     label=LABELS[method])
             for p in presets:
-                if p["method"] == method:
-                    ax.scatter([p[time_key]], [100 * p[metric]], marker="*", s=110, color=c,
-                               edgecolors="black", linewidths=0.6, zorder=5)
-                    ax.annotate(p["knobs"].split(":")[-1][0].upper(),
-                                (p[time_key], 100 * p[metric]), textcoords="offset points",
-                                xytext=(5, 4), fontsize=8)
+                if p["method"] != method:
+                    continue
+                # The sweep's own point of the same settings when it has one (same run,
+                # same load); else the presets run's, hollow (another load: its ms are not
+                # comparable with the fronts').
+                same = pareto.same_settings(points, p)
+                q = same or p
+                ax.scatter([q[time_key]], [100 * q[metric]], marker="*", s=130,
+                           color=c if same else "none", edgecolors=c if not same else "black",
+                           linewidths=0.8, zorder=5)
+                ax.annotate(p["knobs"].split(":")[-1][0].upper(),
+                            (q[time_key], 100 * q[metric]), textcoords="offset points",
+                            xytext=(5, 4), fontsize=8)
         ax.set_xscale("log")
         ax.set_yscale("log")
         log_axes(ax, ticker)
@@ -82,7 +89,7 @@ def draw_scene(plt, ticker, name, points, presets, time_key, out_path):
         ax.set_title(f"{name}: Pareto fronts, {METRIC_TITLES[metric]}", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8, title="stars: presets D/B/H" if presets else None,
+            ax.legend(fontsize=8, title="stars: presets D/B/H (hollow: not in the sweep)" if presets else None,
                       title_fontsize=8)
 
         ax = axes[row][1]
@@ -130,8 +137,8 @@ def summary(scenes, time_key):
     out = []
     for metric in pareto.ERRORS:
         out.append(f"\n### Speed-up at equal error, {METRIC_TITLES[metric]} ({time_key})\n")
-        out.append("| scene | min-max over ray march at 5% / 1% / 0.3% | incremental over ray "
-                   "march at 5% / 1% / 0.3% | best error reached: min-max / ray march / "
+        out.append("| scene | min-max over ray march at 5% / 2% / 1% / 0.5% / 0.3% | incremental over ray "
+                   "march at 5% / 2% / 1% / 0.5% / 0.3% | best error reached: min-max / ray march / "
                    "incremental |")
         out.append("| --- | --- | --- | --- |")
         for name, points, _ in scenes:
