@@ -280,7 +280,9 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
             .form = inputs.settings.path,
             .surfaceDistance = surface,
             .shadowMap = shadowMap,
-            .minmax = slot.minmaxFrame ? slot.minmax.get() : nullptr};
+            .minmax = slot.minmaxFrame ? slot.minmax.get() : nullptr,
+            // No shadow map handed in: nothing casts a shadow, each ray lit over its length.
+            .unshadowed = !light.shadowed};
         scatter = effect::addVolumetrics(graph, *slot.resources, volumetrics);
     }
     const fg::ImageDesc outputDesc{

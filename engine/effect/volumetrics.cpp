@@ -11,7 +11,9 @@ fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResource
                                        {.width = inputs.width,
                                         .height = inputs.height,
                                         .surfaceDistance = inputs.surfaceDistance,
-                                        .shadowMap = inputs.shadowMap},
+                                        .shadowMap = inputs.shadowMap,
+                                        .unshadowed = inputs.unshadowed,
+                                        .alwaysEpipolePass = inputs.alwaysEpipolePass},
                                        target);
     }
     return passes::addRaymarchPass(graph, resources, inputs.width, inputs.height, inputs.form,

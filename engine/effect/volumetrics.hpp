@@ -21,6 +21,11 @@ struct VolumetricsInputs {
     /// The min-max method's state, prepared for this frame (passes::MinmaxState::prepare);
     /// null: brute-force ray marching.
     const passes::MinmaxState* minmax = nullptr;
+    /// Min-max: nothing casts a shadow into the visible volume (effect_detection.hpp), so
+    /// each ray is lit over its whole length: one pass. Needs no shadow map.
+    bool unshadowed = false;
+    /// Min-max: the epipole march even when no pixel needs it (the unculled graph).
+    bool alwaysEpipolePass = false;
 };
 
 /// Adds the scattering passes; returns the in-scattered radiance (RGBA32F). Writes into

@@ -37,6 +37,10 @@ struct RenderSettings {
     float exposure = 1.0f;                   ///< of the tone curve (engine/image/tonemap.hpp)
     minmax::MinmaxSettings minmax;           ///< --method minmax and incremental
     uint32_t threads = defaultCpuThreads();  ///< --method incremental: CPU threads
+    /// The GPU methods build only the passes of the effects the frame has
+    /// (effect/effect_detection.hpp); false ("--no-effect-culling"): every pass the scene's
+    /// geometry, light and medium could need, the graph to compare the culled one with.
+    bool cullEffects = true;
 };
 
 /// Checks ranges; throws vs::Error naming the field ("steps", "minmax.slices").

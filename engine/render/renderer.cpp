@@ -1,10 +1,12 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <map>
 
 #include "core/error.hpp"
+#include "effect/effect_detection.hpp"
 #include "effect/volumetrics.hpp"
 #include "fg/vulkan_backend.hpp"
 #include "passes/camera/camera_pass.hpp"
@@ -77,7 +79,18 @@ struct Renderer::Impl {
                     .scene = s,
                     .shadowed = s.hasGeometry(),
                     .lightTexture = gpuScene.lightTexture(),
-                    .geometry = &gpuScene} {}
+                    .geometry = &gpuScene},
+          casters(s) {}
+
+    /// What this frame simulates. The CPU methods keep every effect: they are the references,
+    /// and read the shadow map back whenever there is geometry.
+    effect::Effects frameEffects(const RenderSettings& settings) const {
+        if (settings.cullEffects && !runsOnCpu(settings.method)) {
+            return effect::detectEffects(scene, casters,
+                                         double(settings.width) / double(settings.height));
+        }
+        return {.scattering = scene.medium.has_value(), .shadows = scene.hasGeometry()};
+    }
 
     /// Images the frame writes that the caller reads back afterwards.
     struct Outputs {
@@ -106,6 +119,8 @@ struct Renderer::Impl {
         const uint32_t w = settings.width;
         const uint32_t h = settings.height;
         const bool cpuMethod = runsOnCpu(settings.method);
+        const effect::Effects effects = frameEffects(settings);
+        resources.shadowed = effects.shadows;
         // The min-max state is kept for the next frame, but only a min-max frame reads it.
         minmaxFrame = false;
         const fg::Access& readable = fg::access::kTransferSrc;
@@ -142,7 +157,7 @@ struct Renderer::Impl {
         }
 
         fg::ImageHandle shadowMap;
-        if (scene.hasGeometry()) {
+        if (effects.shadows) {
             shadowMap = passes::addShadowMapPasses(graph, resources, projection,
                                                    settings.shadowSize, shadowTarget);
         }
@@ -153,7 +168,7 @@ struct Renderer::Impl {
         }
 
         fg::ImageHandle scatter;
-        if (scene.medium) {
+        if (scene.medium && effects.scattering) {
             fg::ImageHandle scatterTarget =
                 settings.aov == Aov::Scatter ? aovTarget : fg::ImageHandle{};
             if (settings.method == Method::Minmax) {
@@ -171,12 +186,15 @@ struct Renderer::Impl {
                                           fg::access::kNone, readable);
                 }
             }
-            const effect::VolumetricsInputs inputs{.width = w,
-                                                   .height = h,
-                                                   .form = settings.path,
-                                                   .surfaceDistance = camera.surfaceDistance,
-                                                   .shadowMap = shadowMap,
-                                                   .minmax = minmaxFrame ? minmax.get() : nullptr};
+            const effect::VolumetricsInputs inputs{
+                .width = w,
+                .height = h,
+                .form = settings.path,
+                .surfaceDistance = camera.surfaceDistance,
+                .shadowMap = shadowMap,
+                .minmax = minmaxFrame ? minmax.get() : nullptr,
+                .unshadowed = settings.cullEffects && !effects.shadows,
+                .alwaysEpipolePass = !settings.cullEffects};
             scatter = effect::addVolumetrics(graph, resources, inputs, scatterTarget);
         }
         fg::ImageHandle displayTarget;
@@ -218,7 +236,8 @@ struct Renderer::Impl {
     /// with the same table inputs neither recomputes nor uploads them.
     passes::TableCache tables;
     std::unique_ptr<passes::MinmaxState> minmax;
-    bool minmaxFrame = false;  ///< the frame last built is a min-max frame
+    bool minmaxFrame = false;     ///< the frame last built is a min-max frame
+    effect::CasterBoxes casters;  ///< of the scene's geometry, for each frame's shadow test
 };
 
 Renderer::Renderer(vk::Context& context, const scene::Scene& scene)
@@ -240,20 +259,26 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     validateSettings(settings);
     Impl& impl = *impl_;
     FrameResult result;
-    const bool aovIsEmpty =
-        settings.method != Method::Reference && !impl.scene.medium && settings.aov != Aov::Final;
+    // Without a medium nothing scatters and nothing is attenuated, and a medium that only
+    // absorbs scatters nothing: no pass to run for those AOVs.
+    const bool aovIsEmpty = settings.method != Method::Reference && settings.aov != Aov::Final &&
+                            (!impl.scene.medium || (settings.aov == Aov::Scatter &&
+                                                    !impl.frameEffects(settings).scattering));
     if (aovIsEmpty) {
-        // Without a medium nothing scatters and nothing is attenuated: no pass to run.
         const float value = settings.aov == Aov::Transmittance ? 1.0f : 0.0f;
         result.image = FloatImage::make(settings.width, settings.height, {"R", "G", "B"}, value);
         return result;
     }
 
+    const auto setupStart = std::chrono::steady_clock::now();
     impl.writeUniforms(settings);
     fg::FrameGraph graph;
     Impl::Outputs outputs;
     impl.buildFrame(graph, settings, outputs);
     graph.compile();
+    result.setupMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setupStart)
+            .count();
     result.graphText = graph.dumpText();
 
     std::vector<std::vector<vk::PassTime>> frames;

@@ -38,8 +38,11 @@ struct FrameResult {
     FloatImage image;  ///< the requested AOV, channels R,G,B
     /// With RenderSettings::display on the final AOV: sRGB codes, RGB, row 0 at the top.
     std::vector<uint8_t> display;
-    std::vector<vk::PassTime> passes;    ///< GPU time per pass of the last timed frame
-    std::string graphText;               ///< the compiled graph that ran
+    std::vector<vk::PassTime> passes;  ///< GPU time per pass of the last timed frame
+    std::string graphText;             ///< the compiled graph that ran
+    /// CPU ms before the GPU work: deciding the frame's effects, preparing the min-max state
+    /// (tables included) and building and compiling the graph.
+    double setupMs = 0.0;
     std::optional<MinmaxReport> minmax;  ///< with --method minmax and a medium
     /// With --method reference: the integrator's error bound over the image, relative to
     /// the in-scattered radiance (sum of per-pixel bounds / sum of scatter).

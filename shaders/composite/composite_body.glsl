@@ -1,9 +1,11 @@
 // final = surface * transmittance + in-scattering, and the transmittance AOV exp(-sigma_t d).
+// Variants: NO_MEDIUM (the surface alone), NO_SCATTER (a medium that only absorbs: no
+// in-scattering image).
 #include "common/frame.glsl"
 
 layout(set = 0, binding = 1) uniform sampler2D surfaceRadiance;
 layout(set = 0, binding = 2) uniform sampler2D surfaceDistanceMap;
-#if !defined(NO_MEDIUM)
+#if !defined(NO_MEDIUM) && !defined(NO_SCATTER)
 layout(set = 0, binding = 3) uniform sampler2D scatterRadiance;
 #endif
 
@@ -20,7 +22,11 @@ void main() {
     vec3 direction = cameraRay(gl_FragCoord.xy);
     float len = rayLength(direction, textureLod(surfaceDistanceMap, uv, 0.0).r);
     vec3 transmittance = exp(-frame.sigmaT.rgb * len);
+#if defined(NO_SCATTER)
+    finalRadiance = vec4(surface * transmittance, 1.0);
+#else
     finalRadiance = vec4(surface * transmittance + textureLod(scatterRadiance, uv, 0.0).rgb, 1.0);
+#endif
     transmittanceOut = vec4(transmittance, 1.0);
 #endif
 }

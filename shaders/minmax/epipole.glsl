@@ -10,8 +10,5 @@ void main() {
     if (!marchedPixel(cameraRay(gl_FragCoord.xy))) {
         discard;
     }
-    // A directional light has no 1/r^2 peak to resolve.
-    scatter = vec4(frame.lightPosition.w == kLightDirectional ? marchRay(gl_FragCoord.xy)
-                                                              : marchRayNearLight(gl_FragCoord.xy),
-                   0.0);
+    scatter = vec4(marchEpipolePixel(gl_FragCoord.xy), 0.0);
 }

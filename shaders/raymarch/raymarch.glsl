@@ -90,3 +90,10 @@ vec3 marchRay(vec2 pixelCentre) {
     }
     return frame.sigmaS.rgb * sum * ds;
 }
+
+// A pixel near the epipole, which the min-max passes leave to a march (algorithm.md 9): a
+// directional light has no 1/r^2 peak to resolve.
+vec3 marchEpipolePixel(vec2 pixelCentre) {
+    return frame.lightPosition.w == kLightDirectional ? marchRay(pixelCentre)
+                                                      : marchRayNearLight(pixelCentre);
+}

@@ -182,7 +182,9 @@ TEST_P(ImageTest, MatchesStoredReference) {
     if (c.method == render::Method::Raymarch) {
         EXPECT_TRUE(ranInForm(frame, "raymarch", c.path));
     } else if (c.method == render::Method::Minmax) {
-        EXPECT_TRUE(ranInForm(frame, "minmax scatter", c.path));
+        // Nothing shadows the view of a scene without geometry: the one unshadowed pass.
+        EXPECT_TRUE(ranInForm(
+            frame, scene.hasGeometry() ? "minmax scatter" : "minmax unshadowed scatter", c.path));
     }
 
     const std::string name = caseName(c);

@@ -121,6 +121,10 @@ render::RenderSettings settingsFor(render::Method method, uint32_t width, uint32
     s.method = method;
     s.aov = aov;
     s.path = path;
+    // Every pass the scene could need: a hard case must stay finite in the passes themselves
+    // (sigma_s = 0, sigma_t = 0 run the scattering passes, as a host's frame does), not be
+    // skipped by the effect culling (tests/gpu/effect_culling_test.cpp tests that).
+    s.cullEffects = false;
     return s;
 }
 

@@ -105,6 +105,11 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
         ->check(CLI::IsMember({"fragment", "compute"}))
         ->capture_default_str();
+    command.add_flag("--no-effect-culling", o.noEffectCulling,
+                     "build every pass the scene's geometry, light and medium could need, "
+                     "not only those of the effects this frame has (no shadow in view: no "
+                     "shadow map and one min-max pass; sigma_s 0: no scattering pass), to "
+                     "compare with; docs/architecture.md");
     command
         .add_option("--aov", o.aov,
                     "what to write: final (surface * transmittance + scattering), scatter "
@@ -246,6 +251,7 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
             : o.aov == "transmittance" ? render::Aov::Transmittance
                                        : render::Aov::Final;
     s.referenceExact = o.referenceVisibility == "exact";
+    s.cullEffects = !o.noEffectCulling;
     // The preset fills what the command line left alone.
     render::QualitySettings preset =
         render::qualitySettings(s.method, *render::qualityNamed(o.quality));

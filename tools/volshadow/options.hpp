@@ -33,6 +33,7 @@ struct CommonOptions {
         cameraPosition, cameraTarget;
     std::optional<double> g, spotInner, spotOuter, yfov, znear, zfar;
     bool noMedium = false;
+    bool noEffectCulling = false;        ///< --no-effect-culling: RenderSettings::cullEffects false
     std::string light;                   ///< --light point|spot|directional; empty: none
     std::optional<uint32_t> lightIndex;  ///< --light-index
     /// The command the flags were added to: resolveSettings asks it which flags were given,

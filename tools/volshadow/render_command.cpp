@@ -38,6 +38,7 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
     }
     nlohmann::json json{{"passes", passes},
                         {"total_ms", total},
+                        {"cpu_setup_ms", result.setupMs},
                         {"frames", repeat},
                         {"statistic", repeat > 1 ? "median" : "single"},
                         {"method", render::toString(s.method)},

@@ -30,7 +30,9 @@ CompositeOutputs addCompositePass(fg::FrameGraph& graph, const PassResources& re
                 const VkShaderStageFlags stage = VK_SHADER_STAGE_FRAGMENT_BIT;
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
                     {.fragmentShader = scatter.valid() ? "composite/composite.frag"
-                                                       : "composite/composite_no_medium.frag",
+                                       : resources.scene.medium
+                                           ? "composite/composite_no_scatter.frag"
+                                           : "composite/composite_no_medium.frag",
                      .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT},
                      .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stage},
                                   {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},

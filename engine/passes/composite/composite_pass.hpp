@@ -17,7 +17,8 @@ struct CompositeTargets {
     fg::ImageHandle transmittance;
 };
 
-/// `scatter` is invalid for a scene without a medium.
+/// `scatter` is invalid for a scene without a medium, and for a medium that scatters nothing
+/// (sigma_s = 0): then only its transmittance applies.
 CompositeOutputs addCompositePass(fg::FrameGraph& graph, const PassResources& resources,
                                   uint32_t width, uint32_t height, fg::ImageHandle surface,
                                   fg::ImageHandle surfaceDistance, fg::ImageHandle scatter,

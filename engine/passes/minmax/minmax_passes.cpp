@@ -78,6 +78,73 @@ void setScissor(VkCommandBuffer cmd, glm::uvec2 origin, uint32_t width, uint32_t
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
+// Binding 0, the frame's constants, and the min-max method's (every min-max pass has both).
+void writeUniforms(vk::DescriptorWrites& writes, const PassResources& resources,
+                   VkBuffer minmaxBuffer) {
+    writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
+    writes.uniformBuffer(kMinmaxBinding, minmaxBuffer, 0, sizeof(MinmaxUniforms));
+}
+
+// The one scattering pass of an unshadowed frame (minmax/scatter_unshadowed.glsl): each ray's
+// whole length as one lit run from the tables (a directional light: in closed form), the
+// pixels near the epipole marched in the same pass.
+fg::ImageHandle addUnshadowedScatterPass(fg::FrameGraph& graph, const PassResources& resources,
+                                         const MinmaxState& minmax, const MinmaxInputs& inputs,
+                                         fg::ImageHandle bTable, fg::ImageHandle prefix,
+                                         fg::ImageHandle target) {
+    fg::ImageHandle scatter;
+    graph.addPass(
+        "minmax unshadowed scatter", fg::PassForm::Fragment,
+        [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            const fg::ImageHandle image =
+                target.valid()
+                    ? target
+                    : b.create("scatter", {.width = inputs.width, .height = inputs.height});
+            b.read(inputs.surfaceDistance, fg::access::kSampledFragment);
+            if (bTable.valid()) {
+                b.read(bTable, fg::access::kSampledFragment);
+                b.read(prefix, fg::access::kSampledFragment);
+            }
+            scatter = b.writeColor(image, 0);  // the full-screen draw writes every pixel
+            const bool directional = minmax.frame().setup.directional;
+            const GpuTables* g = minmax.frame().gpuTables();
+            const char* shader = directional ? "minmax/scatter_unshadowed_directional.frag"
+                                 : g != nullptr && g->groups == 1 && g->sumChannels == 1
+                                     ? "minmax/scatter_unshadowed_one_group.frag"
+                                     : "minmax/scatter_unshadowed.frag";
+            const VkBuffer minmaxBuffer = minmax.uniformBuffer();
+            const fg::ImageHandle distance = inputs.surfaceDistance;
+            return [&resources, directional, shader, minmaxBuffer, distance, bTable,
+                    prefix](fg::PassContext& ctx) {
+                std::vector<vk::Binding> bindings{
+                    {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                    {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                    {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}};
+                if (!directional) {
+                    for (uint32_t binding : {8u, 9u}) {
+                        bindings.push_back(
+                            {binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment});
+                    }
+                }
+                const vk::Pipeline& pipeline =
+                    resources.pipelines.graphics({.fragmentShader = shader,
+                                                  .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
+                                                  .bindings = bindings});
+                vk::DescriptorWrites writes;
+                writeUniforms(writes, resources, minmaxBuffer);
+                writes.sampled(3, ctx.image(distance).view, resources.nearest);
+                if (!directional) {
+                    writes.sampled(8, ctx.image(bTable).view, resources.nearest);
+                    writes.sampled(9, ctx.image(prefix).view, resources.nearest);
+                }
+                pipeline.bind(ctx.commandBuffer());
+                pipeline.push(ctx.commandBuffer(), writes);
+                vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
+            };
+        });
+    return scatter;
+}
+
 }  // namespace
 
 fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& resources,
@@ -89,8 +156,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     const uint32_t columns = state.setup.columns;
     const VkBuffer minmaxBuffer = minmax.uniformBuffer();
     const auto pushUniforms = [&resources, minmaxBuffer](vk::DescriptorWrites& writes) {
-        writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-        writes.uniformBuffer(kMinmaxBinding, minmaxBuffer, 0, sizeof(MinmaxUniforms));
+        writeUniforms(writes, resources, minmaxBuffer);
     };
     const fg::Access& sampled = fg::access::kSampledFragment;
     const TableImports tables = importTables(graph, minmax);
@@ -102,50 +168,58 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     // tree[0] ends up holding S and every level; tree[1] holds the odd levels on their way.
     fg::ImageHandle tree[2];
     fg::ImageHandle t;
-    graph.addPass("rectify", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        tree[0] = b.writeColor(b.create("minmax-tree", atlasDesc), 0);
-        if (state.textured) {
-            t = b.writeColor(
-                b.create("rectified-T", {.width = atlas.atlasWidth, .height = atlas.atlasHeight}),
-                1);
-        }
-        if (inputs.shadowMap.valid()) {
-            b.read(inputs.shadowMap, sampled);
-        }
-        const std::string shader = rectifyShader(scene, resources.shadowed);
-        const bool textured = state.textured;
-        const fg::ImageHandle shadowMap = inputs.shadowMap;
-        return [&resources, pushUniforms, shader, textured, shadowMap, columns,
-                slices](fg::PassContext& ctx) {
-            std::vector<VkFormat> formats{VK_FORMAT_R32G32_SFLOAT};
-            if (textured) {
-                formats.push_back(VK_FORMAT_R32G32B32A32_SFLOAT);
+    // Unshadowed, a ray is lit over its whole length: no tree to build or walk, and the
+    // rectification is needed only for a spot light's T (its falloff).
+    if (inputs.unshadowed && resources.shadowed) {
+        fail("{}: the min-max passes: unshadowed, yet a shadow map is bound", scene.source);
+    }
+    const bool walked = !inputs.unshadowed;
+    if (walked || state.textured) {
+        graph.addPass("rectify", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            tree[0] = b.writeColor(b.create("minmax-tree", atlasDesc), 0);
+            if (state.textured) {
+                t = b.writeColor(b.create("rectified-T",
+                                          {.width = atlas.atlasWidth, .height = atlas.atlasHeight}),
+                                 1);
             }
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                {.fragmentShader = shader,
-                 .colorFormats = formats,
-                 .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                              {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                              {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
-            vk::DescriptorWrites writes;
-            pushUniforms(writes);
-            if (shadowMap.valid()) {
-                writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
+            if (inputs.shadowMap.valid()) {
+                b.read(inputs.shadowMap, sampled);
             }
-            if (resources.scene.light.texture) {
-                writes.sampled(2, resources.lightTexture, resources.linear);
-            }
-            VkCommandBuffer cmd = ctx.commandBuffer();
-            pipeline.bind(cmd);
-            pipeline.push(cmd, writes);
-            setScissor(cmd, {0, 0}, columns, slices);  // level 0's rectangle
-            vkCmdDraw(cmd, 3, 1, 0, 0);
-        };
-    });
+            const std::string shader = rectifyShader(scene, resources.shadowed);
+            const bool textured = state.textured;
+            const fg::ImageHandle shadowMap = inputs.shadowMap;
+            return [&resources, pushUniforms, shader, textured, shadowMap, columns,
+                    slices](fg::PassContext& ctx) {
+                std::vector<VkFormat> formats{VK_FORMAT_R32G32_SFLOAT};
+                if (textured) {
+                    formats.push_back(VK_FORMAT_R32G32B32A32_SFLOAT);
+                }
+                const vk::Pipeline& pipeline = resources.pipelines.graphics(
+                    {.fragmentShader = shader,
+                     .colorFormats = formats,
+                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
+                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
+                                  {kMinmaxBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment}}});
+                vk::DescriptorWrites writes;
+                pushUniforms(writes);
+                if (shadowMap.valid()) {
+                    writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
+                }
+                if (resources.scene.light.texture) {
+                    writes.sampled(2, resources.lightTexture, resources.linear);
+                }
+                VkCommandBuffer cmd = ctx.commandBuffer();
+                pipeline.bind(cmd);
+                pipeline.push(cmd, writes);
+                setScissor(cmd, {0, 0}, columns, slices);  // level 0's rectangle
+                vkCmdDraw(cmd, 3, 1, 0, 0);
+            };
+        });
+    }
 
     // The min-max tree: level k into tree[k % 2], reading level k - 1 from the other one.
-    const size_t levels = atlas.width.size();
+    const size_t levels = walked ? atlas.width.size() : 1;
     for (size_t k = 1; k < levels; ++k) {
         const size_t parity = k % 2;
         graph.addPass(
@@ -278,6 +352,10 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
         }
     }
 
+    if (!walked) {
+        return addUnshadowedScatterPass(graph, resources, minmax, inputs, bTable, prefix, target);
+    }
+
     // The traversal.
     fg::ImageHandle scatter;
     graph.addPass(
@@ -329,7 +407,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
             };
         });
 
-    if (!state.epipolePass) {
+    if (!state.epipolePass && !inputs.alwaysEpipolePass) {
         return scatter;
     }
     graph.addPass(

@@ -6,6 +6,8 @@
 //   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log-step passes
 //   minmax scatter     per pixel: stackless traversal, lit runs from the tables
 //   epipole march      ray marching of the pixels near the epipole (only when some exist)
+//   minmax unshadowed scatter  instead of all the above but a spot light's rectify and
+//                      prefix passes, when nothing casts a shadow into the visible volume
 //   upload svd tables  a copy of the tables into the slot's images, when they changed
 // The CPU part of a frame (epipolar setup, SVD tables) is engine/minmax, driven per slot by
 // MinmaxState (minmax_state.hpp); each pass mirrors its CPU emulation there. See
@@ -22,6 +24,13 @@ struct MinmaxInputs {
     uint32_t height = 0;
     fg::ImageHandle surfaceDistance;
     fg::ImageHandle shadowMap;  ///< invalid without geometry
+    /// Nothing casts a shadow into the visible volume (effect/effect_detection.hpp): each ray
+    /// is lit over its whole length, one pass ("minmax unshadowed scatter") instead of the
+    /// rectified map, the tree and the walk. Needs resources.shadowed false.
+    bool unshadowed = false;
+    /// Adds the epipole march even when no pixel is marched: the graph without effect
+    /// culling, for comparison (RenderSettings::cullEffects).
+    bool alwaysEpipolePass = false;
 };
 
 /// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach

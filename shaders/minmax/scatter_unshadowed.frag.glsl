@@ -1,0 +1,4 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Variant: point and spot lights, nothing casting a shadow into the visible volume.
+#include "minmax/scatter_unshadowed.glsl"
