@@ -40,9 +40,11 @@ double relativeError(const FloatImage& image, const FloatImage& reference) {
 }
 
 bool isScatterPass(const std::string& name) {
-    return name == "rectify" || name.starts_with("minmax level ") || name == "minmax merge" ||
-           name.starts_with("prefix init") || name.starts_with("prefix step ") ||
-           name == "minmax scatter" || name == "epipole march" || name == "raymarch";
+    // Every min-max pass but the tables' upload (a copy): rectify, "minmax level k", "minmax
+    // merge", "prefix init", "prefix step k", "minmax scatter", "minmax unshadowed scatter",
+    // "epipole march".
+    return name == "rectify" || name.starts_with("minmax ") || name.starts_with("prefix ") ||
+           name == "epipole march" || name == "raymarch";
 }
 
 SceneResult measureScene(vk::Context& context, const std::filesystem::path& file,
