@@ -47,14 +47,7 @@ target_compile_options(volshadow_warnings INTERFACE
 if(VOLSHADOW_WERROR)
   target_compile_options(volshadow_warnings INTERFACE -Werror)
 endif()
-# The sanitizers apply to every target (engine, tools, tests), compiled and linked alike. An
-# error stops the program (no recovery), so undefined behaviour fails a test as a crash would;
-# frame pointers keep the reports' stacks whole. tests/sanitizer/ holds the run-time options.
-if(VOLSHADOW_SANITIZE)
-  add_compile_options(-fsanitize=${VOLSHADOW_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=${VOLSHADOW_SANITIZE})
-endif()
+include(cmake/Sanitizers.cmake)
 if(VOLSHADOW_CLANG_TIDY)
   find_program(CLANG_TIDY_EXE NAMES clang-tidy REQUIRED)
   set(VOLSHADOW_TIDY_COMMAND ${CLANG_TIDY_EXE} --quiet)
