@@ -26,8 +26,12 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (mode == "overflow") {
+        // One int past the end, through memset: AddressSanitizer's heap-buffer-overflow (a
+        // plain store there is UBSan's object-size report first, and the optimiser may drop
+        // it as dead).
         int* block = new int[8];
-        block[gIndex] = 1;  // one past the end: AddressSanitizer's heap-buffer-overflow
+        std::memset(block, 0, sizeof(int) * size_t(gIndex + 1));
+        std::printf("%d\n", block[0]);
         delete[] block;
         return 0;
     }
