@@ -5,6 +5,7 @@
 // added (see docs/architecture.md, "Simulate only what the scene calls for").
 
 #include <cstdint>
+#include <optional>
 
 #include "fg/frame_graph.hpp"
 #include "passes/minmax/minmax_passes.hpp"
@@ -15,7 +16,9 @@ namespace vs::effect {
 struct VolumetricsInputs {
     uint32_t width = 0;
     uint32_t height = 0;
-    fg::PassForm form = fg::PassForm::Fragment;
+    fg::PassForm form = fg::PassForm::Fragment;  ///< the ray march's, and min-max's default
+    /// Min-max: each logical pass's form (passes/minmax/minmax_forms.hpp); unset: `form`.
+    std::optional<passes::MinmaxForms> minmaxForms;
     fg::ImageHandle surfaceDistance;  ///< R32F eye-to-surface distance, 0 = no surface
     fg::ImageHandle shadowMap;        ///< invalid when nothing casts shadows
     /// The min-max method's state, prepared for this frame (passes::MinmaxState::prepare);

@@ -44,7 +44,32 @@ const char* toString(Aov aov) {
     return "?";
 }
 
+fg::PassForm raymarchForm(const RenderSettings& settings) {
+    auto found = settings.passForms.find("raymarch");
+    return found == settings.passForms.end() ? settings.path : found->second;
+}
+
+passes::MinmaxForms minmaxForms(const RenderSettings& settings) {
+    passes::MinmaxForms forms = passes::MinmaxForms::all(settings.path);
+    for (const auto& [name, form] : settings.passForms) {
+        if (const std::optional<passes::MinmaxPass> pass = passes::minmaxPassNamed(name)) {
+            forms[*pass] = form;
+        }
+    }
+    return forms;
+}
+
 void validateSettings(const RenderSettings& s) {
+    for (const auto& [name, form] : s.passForms) {
+        if (name != "raymarch" && !passes::minmaxPassNamed(name)) {
+            failField("passForms", name,
+                      "is not a pass with two forms (raymarch, rectify, tree, prefix, scatter, "
+                      "epipole, unshadowed)");
+        }
+        if (form != fg::PassForm::Fragment && form != fg::PassForm::Compute) {
+            failField("passForms", name, "the form must be fragment or compute");
+        }
+    }
     if (s.width == 0 || s.height == 0 || s.width > dx9::kMaxImageSide ||
         s.height > dx9::kMaxImageSide) {
         failField("size", fmt::format("{}x{}", s.width, s.height),

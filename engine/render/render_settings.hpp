@@ -2,10 +2,12 @@
 // What one `volshadow render` frame computes, and how.
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "fg/frame_graph.hpp"
 #include "minmax/minmax_settings.hpp"
+#include "passes/minmax/minmax_forms.hpp"
 
 namespace vs::render {
 
@@ -26,7 +28,11 @@ struct RenderSettings {
     Method method = Method::Raymarch;
     uint32_t steps = 256;        ///< ray-march steps per ray
     uint32_t shadowSize = 1024;  ///< side of the shadow map (each cube face for a point light)
-    fg::PassForm path = fg::PassForm::Fragment;  ///< form of the scattering pass
+    fg::PassForm path = fg::PassForm::Fragment;  ///< form of every scattering pass
+    /// Overrides `path` for single passes, by name ("--pass-form NAME=FORM"): "raymarch", or
+    /// a min-max pass of passes::kMinmaxPassNames (rectify, tree, prefix, scatter, epipole,
+    /// unshadowed).
+    std::map<std::string, fg::PassForm> passForms;
     Aov aov = Aov::Final;
     double referenceTolerance = 1e-4;  ///< relative tolerance of the CPU reference per ray
     /// The CPU reference's visibility and ray ends: the GPU's shadow map and surface
@@ -42,6 +48,10 @@ struct RenderSettings {
     /// geometry, light and medium could need, the graph to compare the culled one with.
     bool cullEffects = true;
 };
+
+/// The form of the ray march and of each min-max pass: `path`, overridden by `passForms`.
+fg::PassForm raymarchForm(const RenderSettings& settings);
+passes::MinmaxForms minmaxForms(const RenderSettings& settings);
 
 /// Checks ranges; throws vs::Error naming the field ("steps", "minmax.slices").
 void validateSettings(const RenderSettings& settings);

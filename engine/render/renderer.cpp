@@ -189,7 +189,8 @@ struct Renderer::Impl {
             const effect::VolumetricsInputs inputs{
                 .width = w,
                 .height = h,
-                .form = settings.path,
+                .form = raymarchForm(settings),
+                .minmaxForms = minmaxForms(settings),
                 .surfaceDistance = camera.surfaceDistance,
                 .shadowMap = shadowMap,
                 .minmax = minmaxFrame ? minmax.get() : nullptr,

@@ -48,6 +48,12 @@ const std::vector<RequiredFeature>& requiredFeatures() {
            offsetof(VkPhysicalDeviceVulkan13Features, maintenance4)},
           {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_FEATURES,
            offsetof(VkPhysicalDeviceMaintenance4Features, maintenance4)}}},
+        // The compute forms of the min-max passes write the RG32F tree atlas as a storage
+        // image (engine/passes/minmax/README.md); RG32F is an extended storage format.
+        {"VkPhysicalDeviceFeatures::shaderStorageImageExtendedFormats",
+         {{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
+           offsetof(VkPhysicalDeviceFeatures2, features) +
+               offsetof(VkPhysicalDeviceFeatures, shaderStorageImageExtendedFormats)}}},
     };
     return features;
 }

@@ -1,5 +1,6 @@
 #include "vk/pipeline.hpp"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 
@@ -7,6 +8,7 @@
 #include "core/shader_library.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/shader_reflection.hpp"
 
 namespace vs::vk {
 
@@ -86,12 +88,73 @@ VkPipelineShaderStageCreateInfo stageInfo(VkShaderStageFlagBits stage, VkShaderM
     return info;
 }
 
+// The bindings typed in C++, or, when there are none, those of the shaders' SPIR-V: one per
+// binding number, in the stages whose shader uses it.
+std::vector<NamedBinding> layoutBindings(
+    const std::vector<Binding>& typed,
+    std::initializer_list<std::pair<std::string_view, VkShaderStageFlagBits>> shaders) {
+    std::vector<NamedBinding> out;
+    if (!typed.empty()) {
+        for (const Binding& binding : typed) {
+            out.push_back({"", "", binding});
+        }
+        return out;
+    }
+    for (const auto& [name, stage] : shaders) {
+        if (name.empty()) {
+            continue;
+        }
+        for (const ReflectedBinding& reflected : reflectEngineShader(name).bindings) {
+            if (reflected.set != 0) {
+                fail("shader '{}': descriptor '{}' in set {}: the engine pushes set 0 only", name,
+                     reflected.name, reflected.set);
+            }
+            NamedBinding* same = nullptr;
+            for (NamedBinding& existing : out) {
+                if (existing.binding.binding == reflected.binding) {
+                    same = &existing;
+                }
+            }
+            if (same == nullptr) {
+                out.push_back({reflected.name,
+                               reflected.typeName,
+                               {reflected.binding, reflected.type, VkShaderStageFlags(stage)}});
+            } else if (same->binding.type != reflected.type || same->name != reflected.name) {
+                fail("shader '{}': binding {} is '{}' here and '{}' in another stage", name,
+                     reflected.binding, reflected.name, same->name);
+            } else {
+                same->binding.stages |= stage;
+            }
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
-void Pipeline::createLayout(const std::vector<Binding>& bindings, uint32_t pushBytes,
+const NamedBinding* Pipeline::findBinding(std::string_view name) const {
+    for (const NamedBinding& binding : bindings_) {
+        if (!name.empty() && (binding.name == name || binding.typeName == name)) {
+            return &binding;
+        }
+    }
+    return nullptr;
+}
+
+void Pipeline::dispatchCovering(VkCommandBuffer cmd, uint32_t width, uint32_t height) const {
+    if (workgroupSize_[0] == 0) {
+        fail("pipeline '{}': dispatchCovering without a compute shader", name_);
+    }
+    vkCmdDispatch(cmd, (width + workgroupSize_[0] - 1) / workgroupSize_[0],
+                  (height + workgroupSize_[1] - 1) / workgroupSize_[1], 1);
+}
+
+void Pipeline::createLayout(std::vector<NamedBinding> bindings, uint32_t pushBytes,
                             VkShaderStageFlags pushStages) {
+    bindings_ = std::move(bindings);
     std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
-    for (const Binding& binding : bindings) {
+    for (const NamedBinding& named : bindings_) {
+        const Binding& binding = named.binding;
         VkDescriptorSetLayoutBinding b{};
         b.binding = binding.binding;
         b.descriptorType = binding.type;
@@ -118,12 +181,16 @@ void Pipeline::createLayout(const std::vector<Binding>& bindings, uint32_t pushB
 }
 
 Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
-    : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_GRAPHICS) {
+    : context_(context),
+      bindPoint_(VK_PIPELINE_BIND_POINT_GRAPHICS),
+      name_(desc.fragmentShader.empty() ? desc.vertexShader : desc.fragmentShader) {
     if (desc.fragmentShader.empty() && desc.depthFormat == VK_FORMAT_UNDEFINED) {
         fail("graphics pipeline '{}': no fragment shader and no depth output", desc.vertexShader);
     }
-    createLayout(desc.bindings, desc.pushConstantBytes,
-                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    createLayout(
+        layoutBindings(desc.bindings, {{desc.vertexShader, VK_SHADER_STAGE_VERTEX_BIT},
+                                       {desc.fragmentShader, VK_SHADER_STAGE_FRAGMENT_BIT}}),
+        desc.pushConstantBytes, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
 
     const ShaderModule vertex(context, desc.vertexShader);
     std::vector<VkPipelineShaderStageCreateInfo> stages{
@@ -214,8 +281,10 @@ Pipeline::Pipeline(Context& context, const GraphicsPipelineDesc& desc)
 }
 
 Pipeline::Pipeline(Context& context, const ComputePipelineDesc& desc)
-    : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_COMPUTE) {
-    createLayout(desc.bindings, desc.pushConstantBytes, VK_SHADER_STAGE_COMPUTE_BIT);
+    : context_(context), bindPoint_(VK_PIPELINE_BIND_POINT_COMPUTE), name_(desc.shader) {
+    createLayout(layoutBindings(desc.bindings, {{desc.shader, VK_SHADER_STAGE_COMPUTE_BIT}}),
+                 desc.pushConstantBytes, VK_SHADER_STAGE_COMPUTE_BIT);
+    workgroupSize_ = reflectEngineShader(desc.shader).localSize;
     const ShaderModule module(context, desc.shader);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module.handle());
@@ -242,6 +311,68 @@ void Pipeline::push(VkCommandBuffer cmd, DescriptorWrites& writes) const {
 
 void Pipeline::pushConstants(VkCommandBuffer cmd, const void* data, uint32_t bytes) const {
     vkCmdPushConstants(cmd, layout_, pushStages_, 0, bytes, data);
+}
+
+const NamedBinding* ShaderWrites::use(std::string_view name, VkDescriptorType type) {
+    const NamedBinding* binding = pipeline_.findBinding(name);
+    if (binding == nullptr) {
+        return nullptr;  // this variant of the shader does not use it
+    }
+    if (binding->binding.type != type) {
+        fail(
+            "shader '{}': descriptor '{}' (binding {}): written as descriptor type {}, the shader "
+            "declares {}",
+            pipeline_.name(), name, binding->binding.binding, int(type),
+            int(binding->binding.type));
+    }
+    written_.push_back(binding->binding.binding);
+    return binding;
+}
+
+ShaderWrites& ShaderWrites::sampled(std::string_view name, VkImageView view, VkSampler sampler,
+                                    VkImageLayout layout) {
+    if (const NamedBinding* b = use(name, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER)) {
+        writes_.sampled(b->binding.binding, view, sampler, layout);
+    }
+    return *this;
+}
+
+ShaderWrites& ShaderWrites::storageImage(std::string_view name, VkImageView view) {
+    if (const NamedBinding* b = use(name, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE)) {
+        writes_.storageImage(b->binding.binding, view);
+    }
+    return *this;
+}
+
+ShaderWrites& ShaderWrites::uniformBuffer(std::string_view name, VkBuffer buffer,
+                                          VkDeviceSize offset, VkDeviceSize range) {
+    if (const NamedBinding* b = use(name, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)) {
+        writes_.uniformBuffer(b->binding.binding, buffer, offset, range);
+    }
+    return *this;
+}
+
+void ShaderWrites::bindAndPush(VkCommandBuffer cmd) {
+    for (const NamedBinding& binding : pipeline_.bindings()) {
+        if (std::find(written_.begin(), written_.end(), binding.binding.binding) ==
+            written_.end()) {
+            fail(
+                "shader '{}': descriptor '{}' (binding {}) is used by the shader but was not "
+                "written",
+                pipeline_.name(), binding.name, binding.binding.binding);
+        }
+    }
+    pipeline_.bind(cmd);
+    pipeline_.push(cmd, writes_);
+}
+
+void ShaderWrites::cover(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
+    bindAndPush(cmd);
+    if (pipeline_.workgroupSize()[0] != 0) {
+        pipeline_.dispatchCovering(cmd, width, height);
+    } else {
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
 }
 
 Sampler::Sampler(Context& context, bool linear)

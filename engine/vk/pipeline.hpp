@@ -3,8 +3,10 @@
 // (VK_KHR_push_descriptor), so a pass needs no pool or set bookkeeping: it names its
 // bindings once and pushes the images it was given each time it records.
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <vulkan/vulkan_core.h>
@@ -43,14 +45,23 @@ struct GraphicsPipelineDesc {
     /// LESS_OR_EQUAL for standard depth; a reversed-depth rasteriser passes GREATER_OR_EQUAL.
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
     Blend blend = Blend::None;
+    /// Empty: taken from the shaders' SPIR-V (shader_reflection.hpp), each binding in the
+    /// stages that use it; write them with ShaderWrites.
     std::vector<Binding> bindings;
     uint32_t pushConstantBytes = 0;
 };
 
 struct ComputePipelineDesc {
     std::string shader;
-    std::vector<Binding> bindings;
+    std::vector<Binding> bindings;  ///< empty: from the SPIR-V, as for graphics pipelines
     uint32_t pushConstantBytes = 0;
+};
+
+/// A binding of a pipeline's layout and the name the shader gives it ("" when typed in C++).
+struct NamedBinding {
+    std::string name;
+    std::string typeName;
+    Binding binding;
 };
 
 /// Collects the descriptor writes of one draw or dispatch.
@@ -91,9 +102,18 @@ public:
 
     VkPipeline handle() const { return pipeline_; }
     VkPipelineLayout layout() const { return layout_; }
+    const std::vector<NamedBinding>& bindings() const { return bindings_; }
+    /// The shader it runs (the fragment shader of a graphics pipeline), for messages.
+    const std::string& name() const { return name_; }
+    /// The binding the shaders call `name` (a variable, or a uniform block's type), or null.
+    const NamedBinding* findBinding(std::string_view name) const;
+    /// A compute shader's local_size, from its SPIR-V; {0, 0, 0} for graphics pipelines.
+    std::array<uint32_t, 3> workgroupSize() const { return workgroupSize_; }
+    /// Workgroups to cover `width` x `height` invocations (rounded up), then vkCmdDispatch.
+    void dispatchCovering(VkCommandBuffer cmd, uint32_t width, uint32_t height) const;
 
 private:
-    void createLayout(const std::vector<Binding>& bindings, uint32_t pushBytes,
+    void createLayout(std::vector<NamedBinding> bindings, uint32_t pushBytes,
                       VkShaderStageFlags pushStages);
 
     Context& context_;
@@ -102,6 +122,37 @@ private:
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
+    std::vector<NamedBinding> bindings_;
+    std::array<uint32_t, 3> workgroupSize_{0, 0, 0};
+    std::string name_;
+};
+
+/// The descriptor writes of one draw or dispatch, by the names the GLSL gives its resources
+/// (the pipeline's bindings come from the SPIR-V), so C++ types no binding number. A name the
+/// shader does not use is skipped (a pass offers what it has; each shader variant takes what
+/// it declares); push() fails, naming the shader's resource, when a binding the shader uses
+/// was not written, or a name was written with the wrong kind of descriptor.
+class ShaderWrites {
+public:
+    explicit ShaderWrites(const Pipeline& pipeline) : pipeline_(pipeline) {}
+    ShaderWrites& sampled(std::string_view name, VkImageView view, VkSampler sampler,
+                          VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    ShaderWrites& storageImage(std::string_view name, VkImageView view);
+    ShaderWrites& uniformBuffer(std::string_view name, VkBuffer buffer, VkDeviceSize offset,
+                                VkDeviceSize range);
+    /// Binds the pipeline and pushes the writes.
+    void bindAndPush(VkCommandBuffer cmd);
+    /// bindAndPush, then runs the shader over `width` x `height` pixels: one full-screen
+    /// triangle for a graphics pipeline (in the pass's render area), or the workgroups that
+    /// cover them for a compute pipeline.
+    void cover(VkCommandBuffer cmd, uint32_t width, uint32_t height);
+
+private:
+    const NamedBinding* use(std::string_view name, VkDescriptorType type);
+
+    const Pipeline& pipeline_;
+    DescriptorWrites writes_;
+    std::vector<uint32_t> written_;
 };
 
 /// A sampler that clamps to the edge; `linear` false gives exact texel reads at texel centres.

@@ -4,6 +4,20 @@
 #include "raymarch/raymarch.glsl"
 #include "minmax/minmax.glsl"
 
+// The compute form (COMPUTE_FORM) stores the marched pixels only, from 8x8 groups.
+#if defined(COMPUTE_FORM)
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D scatterImage;
+
+void main() {
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    vec2 pixel = vec2(texel) + 0.5;
+    if (any(greaterThanEqual(vec2(texel), frame.imageSize.xy)) || !marchedPixel(cameraRay(pixel))) {
+        return;
+    }
+    imageStore(scatterImage, texel, vec4(marchEpipolePixel(pixel), 0.0));
+}
+#else
 layout(location = 0) out vec4 scatter;
 
 void main() {
@@ -12,3 +26,4 @@ void main() {
     }
     scatter = vec4(marchEpipolePixel(gl_FragCoord.xy), 0.0);
 }
+#endif

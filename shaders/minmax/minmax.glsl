@@ -26,6 +26,13 @@ vec4 texel(sampler2D t, float x, float y, vec2 size) {
     return textureLod(t, (vec2(x, y) + 0.5) / size, 0.0);
 }
 
+// Texel of node 0 of row 0 of the tree level whose nodes span `size` = 2^k columns
+// (engine/passes/minmax/tree_atlas.hpp); `inverseSize` = 1 / size.
+vec2 levelOrigin(float size, float inverseSize) {
+    return size > 1.5 ? vec2(mm.treeLayout.x - mm.treeLayout.y * inverseSize, mm.treeLayout.z)
+                      : vec2(0.0);
+}
+
 float rowCoordinate(float alpha) {
     float x = mod(alpha - mm.u1.w, kTwoPi);
     if (mm.grid.w < 0.5 && x > mm.u2.w) {

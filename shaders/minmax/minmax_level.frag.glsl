@@ -4,6 +4,7 @@
 // and max of children 2n and 2n+1 of level k-1; the last node of an odd-width level copies
 // its lone child. Rendered into the level's rectangle of its texture (the scissor); both
 // ping-pong textures share the tree atlas layout (engine/passes/minmax/tree_atlas.hpp).
+#include "minmax/tree_node.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D previous;  // holds level k-1
 layout(push_constant) uniform Level {
@@ -23,5 +24,5 @@ void main() {
     float row = floor(gl_FragCoord.y) - level.target.y;
     vec2 left = child(2.0 * n, row);
     vec2 right = 2.0 * n + 1.0 < level.source.z ? child(2.0 * n + 1.0, row) : left;
-    minMax = vec2(min(left.x, right.x), max(left.y, right.y));
+    minMax = mergeNodes(left, right);
 }

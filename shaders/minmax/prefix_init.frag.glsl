@@ -1,41 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Textured lights (algorithm.md 8): texel (j, (c * groups + g) * slices + r) holds, in its four
-// lanes, the sum over the k columns m of texel j - 1 of T_c(r, m) times the integral of Gamma_i
-// over column m, for the terms i = 4g .. 4g+3 (0 at j = 0); its inclusive prefix sums along x
-// (prefix_step) are the per-row tables P_i(r, edge j k). k = 1, or 4 for a spot light's
-// falloff alone (kFalloffStride). Layout: engine/passes/minmax/gpu_tables.hpp.
+// The terms of the per-row prefix sums (minmax/prefix_term.glsl), one texel each; the
+// log-step passes (prefix_step.frag) sum them.
 #include "common/frame.glsl"
 #include "minmax/minmax.glsl"
-
-layout(set = 0, binding = 1) uniform sampler2D lightFactor;  // T, in the tree atlas layout
-layout(set = 0, binding = 2) uniform sampler2D gammaColumn;  // columns x kernel lane groups
+#include "minmax/prefix_term.glsl"
 
 layout(location = 0) out vec4 term;
 
-const int kMaxStride = 8;
-
 void main() {
-    float j = floor(gl_FragCoord.x);
-    float y = floor(gl_FragCoord.y);
-    float lane = floor(y / mm.grid.x);
-    float r = y - lane * mm.grid.x;
-    float c = floor(lane / mm.lanes.x);
-    float g = lane - c * mm.lanes.x;
-    term = vec4(0.0);
-    if (j < 0.5) {
-        return;
-    }
-    // Texel j >= 1 sums the columns [(j - 1) k, min(j k, columns)) (k = mm.prefix.x).
-    float kernelLane = (mm.lanes.z > 1.5 ? c * mm.lanes.x : 0.0) + g;
-    for (int m = 0; m < kMaxStride; ++m) {
-        float column = (j - 1.0) * mm.prefix.x + float(m);
-        if (float(m) >= mm.prefix.x || column >= mm.grid.y) {
-            break;
-        }
-        vec3 t = texel(lightFactor, column, r, vec2(mm.tree.y, mm.lanes.w)).rgb;
-        vec4 gamma =
-            texel(gammaColumn, column, kernelLane, vec2(mm.grid.y, mm.lanes.z * mm.lanes.x));
-        term += t[int(c)] * gamma;
-    }
+    term = prefixTerm(floor(gl_FragCoord.x), floor(gl_FragCoord.y));
 }

@@ -2,34 +2,44 @@
 // which the light ray (alpha_r, centre of j) is still lit; with RECTIFY_T also the light
 // factor T = spot falloff * projector colour of that light ray (algorithm.md 8). S goes to
 // level 0 of the tree atlas as (min, max) = (S, S); T into the same texels of a texture of the
-// atlas's size (the pass's scissor is the level-0 rectangle).
+// atlas's size (the pass's scissor is the level-0 rectangle). Both forms run the same
+// functions per texel: the fragment form writes two colour attachments, the compute form
+// (COMPUTE_FORM, 8x8 groups over columns x slices) stores into the same two images.
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "minmax/minmax.glsl"
 
+#if defined(COMPUTE_FORM)
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 6, rg32f) uniform writeonly image2D levelZeroImage;
+#if defined(RECTIFY_T)
+layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D lightFactorImage;
+#endif
+#else
 layout(location = 0) out vec2 levelZero;
 #if defined(RECTIFY_T)
 layout(location = 1) out vec4 lightFactor;
 #endif
-
+#endif
 
 float biased(float stored) {
     return stored * (1.0 + frame.shadowParams.w) + frame.shadowOrigin.w;
 }
 
-// This texel's light ray: w, the unit direction of its slice (row) in the epipolar plane, and
-// g, the centre of its column (gamma, or the offset h of a directional light).
-void texelRay(out vec3 w, out float g) {
-    float alpha = mm.u1.w + (floor(gl_FragCoord.y) + 0.5) / mm.grid.x * mm.u2.w;
+// The light ray of texel `at` (column, row): w, the unit direction of its slice (row) in the
+// epipolar plane, and g, the centre of its column (gamma, or the offset h of a directional
+// light).
+void texelRay(vec2 at, out vec3 w, out float g) {
+    float alpha = mm.u1.w + (at.y + 0.5) / mm.grid.x * mm.u2.w;
     w = cos(alpha) * mm.u1.xyz + sin(alpha) * mm.u2.xyz;
-    g = (floor(gl_FragCoord.x) + 0.5) * mm.grid.z;
+    g = (at.x + 0.5) * mm.grid.z;
 }
 
-float rectifiedValue() {
+float rectifiedValue(vec2 at) {
     float rectified = 0.0;
     vec3 w;
     float g;
-    texelRay(w, g);
+    texelRay(at, w, g);
 #if defined(RECTIFY_DIRECTIONAL) && defined(SHADOW_NONE)
     rectified = kPi;
 #elif defined(RECTIFY_DIRECTIONAL)
@@ -76,14 +86,36 @@ float rectifiedValue() {
     return rectified;
 }
 
-void main() {
-    float s = rectifiedValue();
-    levelZero = vec2(s, s);
 #if defined(RECTIFY_T)
+// T of texel `at`: the spot falloff times the projector colour of its light ray.
+vec4 rectifiedLightFactor(vec2 at) {
     vec3 w;
     float g;
-    texelRay(w, g);
+    texelRay(at, w, g);
     vec3 dir = -mm.l.xyz * cos(g) + w * sin(g);
-    lightFactor = vec4(spotFalloff(dir) * projectorColour(dir), 0.0);
+    return vec4(spotFalloff(dir) * projectorColour(dir), 0.0);
+}
+#endif
+
+#if defined(COMPUTE_FORM)
+void main() {
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    if (float(texel.x) >= mm.grid.y || float(texel.y) >= mm.grid.x) {
+        return;  // level 0 is columns x slices
+    }
+    float s = rectifiedValue(vec2(texel));
+    imageStore(levelZeroImage, texel, vec4(s, s, 0.0, 0.0));
+#if defined(RECTIFY_T)
+    imageStore(lightFactorImage, texel, rectifiedLightFactor(vec2(texel)));
 #endif
 }
+#else
+void main() {
+    vec2 at = floor(gl_FragCoord.xy);
+    float s = rectifiedValue(at);
+    levelZero = vec2(s, s);
+#if defined(RECTIFY_T)
+    lightFactor = rectifiedLightFactor(at);
+#endif
+}
+#endif

@@ -2,7 +2,8 @@
 // the min-max mipmap, summing lit runs from the prefix-sum tables. The CPU twin, line for
 // line, is engine/minmax/traversal_cpu.hpp and minmax_emulator.cpp. Output alpha: 1 for a
 // traversed pixel, 2 when the walk hit its bound and was finished by a march, 0 for a pixel
-// left to the epipole pass.
+// left to the epipole pass. Both forms run minmaxScatter per pixel: the fragment form writes
+// a colour attachment, the compute form (COMPUTE_FORM) a storage image from 8x8 groups.
 #extension GL_EXT_control_flow_attributes : require
 #include "common/frame.glsl"
 #define SHADOW_NONE 1
@@ -13,16 +14,13 @@ layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
 layout(set = 0, binding = 4) uniform sampler2D tree;  // S and every level (tree_atlas.hpp)
 #include "minmax/lit_runs.glsl"
 
-layout(location = 0) out vec4 scatter;
 
 // Node `index` of the level whose nodes span `size` = 2^level columns.
 // `inverseSize` = 1 / size, exact for a power of two: products instead of divisions in the
 // walk's loop (and the atlas's inverse size from the uniforms: at texel centres the rounding
 // of a product cannot change the texel).
 vec2 readNode(float size, float inverseSize, float index) {
-    vec2 origin = size > 1.5
-                      ? vec2(mm.treeLayout.x - mm.treeLayout.y * inverseSize, mm.treeLayout.z)
-                      : vec2(0.0);
+    vec2 origin = levelOrigin(size, inverseSize);
     vec2 at = vec2(origin.x + index, origin.y + gRow) + 0.5;
     return textureLod(tree, at * mm.inverseAtlas.xy, 0.0).rg;
 }
@@ -90,12 +88,10 @@ void climb() {
     }
 }
 
-void main() {
-    vec2 pixel = gl_FragCoord.xy;
+vec4 minmaxScatter(vec2 pixel) {
     vec3 v = cameraRay(pixel);
     if (marchedPixel(v)) {
-        scatter = vec4(0.0);
-        return;
+        return vec4(0.0);
     }
     float cosBeta;
     float xEnd = beginRay(
@@ -185,5 +181,8 @@ void main() {
         closeAtEnd(xEnd);
     }
     vec3 radiance = scatteredRadiance(cosBeta);
-    scatter = vec4(radiance, status);
+    return vec4(radiance, status);
 }
+
+#define PIXEL_VALUE minmaxScatter
+#include "common/pixel_main.glsl"

@@ -12,14 +12,11 @@
 #include "minmax/minmax.glsl"
 #include "minmax/lit_runs.glsl"
 
-layout(location = 0) out vec4 scatter;
 
-void main() {
-    vec2 pixel = gl_FragCoord.xy;
+vec4 unshadowedScatter(vec2 pixel) {
     vec3 v = cameraRay(pixel);
     if (marchedPixel(v)) {
-        scatter = vec4(marchEpipolePixel(pixel), 0.0);
-        return;
+        return vec4(marchEpipolePixel(pixel), 0.0);
     }
     float cosBeta;
     float xEnd =
@@ -28,5 +25,10 @@ void main() {
     clearSums();
     addEdge(0.0, -1.0);  // the run opens at the eye
     closeAtEnd(xEnd);    // and closes at the ray's end
-    scatter = vec4(scatteredRadiance(cosBeta), 1.0);
+    return vec4(scatteredRadiance(cosBeta), 1.0);
 }
+
+// The fragment form writes a colour attachment, the compute form (COMPUTE_FORM) a storage
+// image from 8x8 groups; both run unshadowedScatter per pixel.
+#define PIXEL_VALUE unshadowedScatter
+#include "common/pixel_main.glsl"

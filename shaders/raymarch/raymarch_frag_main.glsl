@@ -1,5 +1,6 @@
 #include "raymarch/raymarch.glsl"
 
-layout(location = 0) out vec4 scatter;
+vec4 rayMarchPixel(vec2 pixel) { return vec4(marchRay(pixel), 1.0); }
 
-void main() { scatter = vec4(marchRay(gl_FragCoord.xy), 1.0); }
+#define PIXEL_VALUE rayMarchPixel
+#include "common/pixel_main.glsl"

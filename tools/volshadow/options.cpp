@@ -102,9 +102,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command.add_option(
         flagFor("--shadow-size", "shadowSize"), o.settings.shadowSize,
         "shadow map side in texels (each cube face for a point light)" + std::string(kFromQuality));
-    command.add_option("--path", o.path, "form of the scattering pass: fragment | compute")
+    command
+        .add_option("--path", o.path,
+                    "form of every scattering pass: fragment (the DX9 profile) | compute")
         ->check(CLI::IsMember({"fragment", "compute"}))
         ->capture_default_str();
+    command.add_option("--pass-form", o.passForms,
+                       "NAME=fragment|compute, repeatable: overrides --path for one pass; NAME "
+                       "is raymarch, or a min-max pass: rectify, tree, prefix, scatter, "
+                       "epipole, unshadowed (engine/passes/minmax/README.md)");
     command.add_flag("--no-effect-culling", o.noEffectCulling,
                      "build every pass the scene's geometry, light and medium could need, "
                      "not only those of the effects this frame has (no shadow in view: no "
@@ -247,6 +253,15 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
                : o.method == "incremental" ? render::Method::Incremental
                                            : render::Method::Raymarch;
     s.path = o.path == "compute" ? fg::PassForm::Compute : fg::PassForm::Fragment;
+    for (const std::string& entry : o.passForms) {
+        const size_t equals = entry.find('=');
+        const std::string form = equals == std::string::npos ? "" : entry.substr(equals + 1);
+        if (form != "fragment" && form != "compute") {
+            fail("--pass-form {}: expected NAME=fragment or NAME=compute", entry);
+        }
+        s.passForms[entry.substr(0, equals)] =
+            form == "compute" ? fg::PassForm::Compute : fg::PassForm::Fragment;
+    }
     s.aov = o.aov == "scatter"         ? render::Aov::Scatter
             : o.aov == "transmittance" ? render::Aov::Transmittance
                                        : render::Aov::Final;

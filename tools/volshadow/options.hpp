@@ -24,6 +24,7 @@ struct CommonOptions {
     std::string method = "minmax";
     std::string quality = render::toString(render::kDefaultQuality);
     std::string path = "fragment";
+    std::vector<std::string> passForms;  ///< --pass-form NAME=FORM, repeatable
     std::string aov = "final";
     std::string referenceVisibility = "shadow-map";
     render::RenderSettings settings;

@@ -1,9 +1,12 @@
 #pragma once
-// The 1D min-max mipmap method as frame-graph passes, fragment form only (the DX9 profile):
+// The 1D min-max mipmap method as frame-graph passes, each logical pass in a fragment form
+// (the DX9 profile) or a compute form (minmax_forms.hpp), one file each:
 //   rectify            S[alpha, column] (and the light factor T for spot lights)
-//   minmax level k     one level of the per-row min-max tree, k = 1 .. levels-1
+//   minmax level k     one level of the per-row min-max tree, k = 1 .. levels-1 (fragment)
 //   minmax merge       the odd levels into the texture of the even ones: one tree texture
+//   minmax tree        compute form of the two above: every level in one dispatch
 //   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log-step passes
+//   prefix sums        compute form of the two above: a workgroup scan a row
 //   minmax scatter     per pixel: stackless traversal, lit runs from the tables
 //   epipole march      ray marching of the pixels near the epipole (only when some exist)
 //   minmax unshadowed scatter  instead of all the above but a spot light's rectify and
@@ -14,6 +17,7 @@
 // engine/passes/minmax/README.md.
 
 #include "fg/frame_graph.hpp"
+#include "passes/minmax/minmax_forms.hpp"
 #include "passes/minmax/minmax_state.hpp"
 #include "passes/pass_resources.hpp"
 
@@ -31,6 +35,8 @@ struct MinmaxInputs {
     /// Adds the epipole march even when no pixel is marched: the graph without effect
     /// culling, for comparison (RenderSettings::cullEffects).
     bool alwaysEpipolePass = false;
+    /// The form of each logical pass.
+    MinmaxForms forms = MinmaxForms::all(fg::PassForm::Fragment);
 };
 
 /// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach

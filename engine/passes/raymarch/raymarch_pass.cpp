@@ -6,23 +6,6 @@
 
 namespace vs::passes {
 
-namespace {
-
-constexpr uint32_t kGroupSize = 8;
-
-std::vector<vk::Binding> bindings(VkShaderStageFlags stage, bool compute) {
-    std::vector<vk::Binding> list{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stage},
-                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},
-                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},
-                                  {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage}};
-    if (compute) {
-        list.push_back({4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, stage});
-    }
-    return list;
-}
-
-}  // namespace
-
 fg::ImageHandle addRaymarchPass(fg::FrameGraph& graph, const PassResources& resources,
                                 uint32_t width, uint32_t height, fg::PassForm form,
                                 fg::ImageHandle surfaceDistance, fg::ImageHandle shadowMap,
@@ -46,32 +29,23 @@ fg::ImageHandle addRaymarchPass(fg::FrameGraph& graph, const PassResources& reso
         return [&resources, shader, compute, variant, surfaceDistance, shadowMap, scatter, width,
                 height](fg::PassContext& ctx) {
             VkCommandBuffer cmd = ctx.commandBuffer();
-            vk::DescriptorWrites writes;
-            writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
+            const vk::Pipeline& pipeline =
+                compute ? resources.pipelines.compute({.shader = shader})
+                        : resources.pipelines.graphics(
+                              {.fragmentShader = shader,
+                               .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT}});
+            vk::ShaderWrites writes(pipeline);  // by the GLSL's names (the SPIR-V's bindings)
+            writes.uniformBuffer("frame", resources.frameUniforms, 0, resources.frameUniformBytes);
             if (shadowMap.valid()) {
-                writes.sampled(1, ctx.image(shadowMap).view, resources.nearest);
+                writes.sampled("shadowMap", ctx.image(shadowMap).view, resources.nearest);
             }
             if (variant == ShadowVariant::Map2DTextured) {
-                writes.sampled(2, resources.lightTexture, resources.linear);
+                writes.sampled("lightTexture", resources.lightTexture, resources.linear);
             }
-            writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
-            if (compute) {
-                writes.storageImage(4, ctx.image(scatter).view);
-                const vk::Pipeline& pipeline = resources.pipelines.compute(
-                    {.shader = shader, .bindings = bindings(VK_SHADER_STAGE_COMPUTE_BIT, true)});
-                pipeline.bind(cmd);
-                pipeline.push(cmd, writes);
-                vkCmdDispatch(cmd, (width + kGroupSize - 1) / kGroupSize,
-                              (height + kGroupSize - 1) / kGroupSize, 1);
-                return;
-            }
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                {.fragmentShader = shader,
-                 .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                 .bindings = bindings(VK_SHADER_STAGE_FRAGMENT_BIT, false)});
-            pipeline.bind(cmd);
-            pipeline.push(cmd, writes);
-            vkCmdDraw(cmd, 3, 1, 0, 0);
+            writes.sampled("surfaceDistanceMap", ctx.image(surfaceDistance).view,
+                           resources.nearest);
+            writes.storageImage("scatterImage", ctx.image(scatter).view);  // compute form
+            writes.cover(cmd, width, height);
         };
     });
     return out;

@@ -1,0 +1,99 @@
+// "rectify": S[alpha, column] as level 0 of the tree atlas, and T for spot lights
+// (shaders/minmax/rectify.glsl, both forms).
+#include "core/error.hpp"
+#include "passes/minmax/minmax_pass_list.hpp"
+
+namespace vs::passes::minmax_pass {
+
+namespace {
+
+const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
+    switch (scene.light.type) {
+        case scene::LightType::Point:
+            return shadowed ? "rectify_point" : "rectify_unshadowed";
+        case scene::LightType::Directional:
+            return shadowed ? "rectify_directional" : "rectify_unshadowed";
+        case scene::LightType::Spot:
+            if (!shadowed) {
+                if (scene.light.texture) {
+                    fail(
+                        "{}: the min-max method: a projector texture on a scene without "
+                        "geometry is not supported yet",
+                        scene.source);
+                }
+                return "rectify_spot_unshadowed";
+            }
+            return scene.light.texture ? "rectify_spot_textured" : "rectify_spot";
+    }
+    return "";
+}
+
+}  // namespace
+
+RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle shadowMap,
+                          fg::PassForm form) {
+    const MinmaxCpuFrame& state = env.minmax.frame();
+    const TreeAtlas& atlas = state.atlas;
+    const bool compute = form == fg::PassForm::Compute;
+    RectifyOutputs out;
+    graph.addPass("rectify", form, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        const fg::ImageHandle tree = b.create("minmax-tree", {.width = atlas.atlasWidth,
+                                                              .height = atlas.atlasHeight,
+                                                              .format = VK_FORMAT_R32G32_SFLOAT});
+        fg::ImageHandle t;
+        if (state.textured) {
+            t = b.create("rectified-T", {.width = atlas.atlasWidth, .height = atlas.atlasHeight});
+        }
+        if (compute) {
+            out.tree = b.write(tree, fg::access::kStorageWriteCompute);
+            if (t.valid()) {
+                out.t = b.write(t, fg::access::kStorageWriteCompute);
+            }
+        } else {
+            out.tree = b.writeColor(tree, 0);
+            if (t.valid()) {
+                out.t = b.writeColor(t, 1);
+            }
+        }
+        if (shadowMap.valid()) {
+            b.read(shadowMap, sampledIn(form));
+        }
+        const std::string shader =
+            shaderFor(rectifyShader(env.resources.scene, env.resources.shadowed), form);
+        const uint32_t columns = state.setup.columns;
+        const uint32_t slices = state.setup.slices;
+        return [env, shader, form, compute, shadowMap, tree, t, columns,
+                slices](fg::PassContext& ctx) {
+            std::vector<VkFormat> formats{VK_FORMAT_R32G32_SFLOAT};
+            if (t.valid()) {
+                formats.push_back(VK_FORMAT_R32G32B32A32_SFLOAT);
+            }
+            const vk::Pipeline& pipeline = pipelineFor(env, shader, form, formats);
+            vk::ShaderWrites writes(pipeline);
+            writeUniforms(writes, env);
+            if (shadowMap.valid()) {
+                writes.sampled("shadowMap", ctx.image(shadowMap).view, env.resources.nearest);
+            }
+            if (env.resources.scene.light.texture) {
+                writes.sampled("lightTexture", env.resources.lightTexture, env.resources.linear);
+            }
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            if (compute) {
+                writes.storageImage("levelZeroImage", ctx.image(tree).view);
+                if (t.valid()) {
+                    writes.storageImage("lightFactorImage", ctx.image(t).view);
+                }
+                writes.bindAndPush(cmd);
+                pipeline.dispatchCovering(cmd, columns, slices);  // level 0's rectangle
+                return;
+            }
+            writes.bindAndPush(cmd);
+            const VkRect2D scissor{{0, 0}, {columns, slices}};  // level 0's rectangle
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        };
+    });
+    return out;
+}
+
+}  // namespace vs::passes::minmax_pass

@@ -1,0 +1,6 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Compute form of rectify_spot.frag: spot light, S and T (falloff).
+#define COMPUTE_FORM 1
+#define RECTIFY_T 1
+#include "minmax/rectify.glsl"

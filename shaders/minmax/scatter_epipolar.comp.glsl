@@ -1,0 +1,6 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Compute form of scatter_epipolar.frag.
+#define COMPUTE_FORM 1
+// Variant: point and spot lights (plain or per-row prefix sums, by mm.tree.w).
+#include "minmax/scatter.glsl"

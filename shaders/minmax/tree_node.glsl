@@ -1,0 +1,6 @@
+// A node of the min-max tree (algorithm.md 6) from its two children: the min of the mins and
+// the max of the maxes. Shared by both forms of the tree build (minmax_level.frag,
+// minmax_tree.comp).
+vec2 mergeNodes(vec2 left, vec2 right) {
+    return vec2(min(left.x, right.x), max(left.y, right.y));
+}
