@@ -15,7 +15,8 @@ fg::ImageHandle addVolumetrics(fg::FrameGraph& graph, const passes::PassResource
              .shadowMap = inputs.shadowMap,
              .unshadowed = inputs.unshadowed,
              .alwaysEpipolePass = inputs.alwaysEpipolePass,
-             .forms = inputs.minmaxForms.value_or(passes::MinmaxForms::all(inputs.form))},
+             .forms = inputs.minmaxForms.value_or(passes::MinmaxForms::all(inputs.form)),
+             .intermediates = inputs.minmaxIntermediates},
             target);
     }
     return passes::addRaymarchPass(graph, resources, inputs.width, inputs.height, inputs.form,

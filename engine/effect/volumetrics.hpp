@@ -19,6 +19,8 @@ struct VolumetricsInputs {
     fg::PassForm form = fg::PassForm::Fragment;  ///< the ray march's, and min-max's default
     /// Min-max: each logical pass's form (passes/minmax/minmax_forms.hpp); unset: `form`.
     std::optional<passes::MinmaxForms> minmaxForms;
+    /// Min-max: receives the handles of the intermediates (tests read them back).
+    passes::MinmaxIntermediates* minmaxIntermediates = nullptr;
     fg::ImageHandle surfaceDistance;  ///< R32F eye-to-surface distance, 0 = no surface
     fg::ImageHandle shadowMap;        ///< invalid when nothing casts shadows
     /// The min-max method's state, prepared for this frame (passes::MinmaxState::prepare);

@@ -47,6 +47,9 @@ struct RenderSettings {
     /// (effect/effect_detection.hpp); false ("--no-effect-culling"): every pass the scene's
     /// geometry, light and medium could need, the graph to compare the culled one with.
     bool cullEffects = true;
+    /// Tests: with --method minmax, also read back the shadow map and the min-max
+    /// intermediates (FrameResult::intermediates), to compare the forms and the CPU twin.
+    bool readIntermediates = false;
 };
 
 /// The form of the ray march and of each min-max pass: `path`, overridden by `passForms`.

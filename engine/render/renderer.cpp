@@ -100,7 +100,44 @@ struct Renderer::Impl {
         std::unique_ptr<vk::Image> surfaceRadiance;
         std::unique_ptr<vk::Image> display;
         std::unique_ptr<vk::Image> scatter;  ///< minmax: read back for its counts
+        /// RenderSettings::readIntermediates: a buffer per image, made when recorded.
+        struct Copy {
+            std::unique_ptr<vk::Buffer> buffer;
+            fg::ImageDesc desc;
+        };
+        std::map<std::string, Copy> intermediates;
     };
+
+    /// A transfer pass that copies every layer of `image` into outputs.intermediates[name].
+    static void addReadBack(fg::FrameGraph& graph, vk::Context& context, Outputs& outputs,
+                            const std::string& name, fg::ImageHandle image) {
+        if (!image.valid()) {
+            return;
+        }
+        graph.addPass(
+            "read back " + name, fg::PassForm::Transfer, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+                b.read(image, fg::access::kTransferSrc);
+                b.sideEffect();
+                return [&context, &outputs, name, image](fg::PassContext& ctx) {
+                    const fg::PhysicalImage& physical = ctx.image(image);
+                    const fg::ImageDesc& desc = physical.desc;
+                    const uint32_t channels = vk::texelSize(desc.format) / 4;  // 32-bit floats
+                    Outputs::Copy& copy = outputs.intermediates[name];
+                    copy.desc = desc;
+                    copy.buffer =
+                        std::make_unique<vk::Buffer>(context,
+                                                     VkDeviceSize(desc.width) * desc.height *
+                                                         desc.layers * channels * sizeof(float),
+                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+                    VkBufferImageCopy region{};
+                    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, desc.layers};
+                    region.imageExtent = {desc.width, desc.height, 1};
+                    vkCmdCopyImageToBuffer(ctx.commandBuffer(), physical.image,
+                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                           copy.buffer->handle(), 1, &region);
+                };
+            });
+    }
 
     static bool wantsDisplay(const RenderSettings& s) {
         return s.display && s.aov == Aov::Final && !runsOnCpu(s.method);
@@ -196,7 +233,19 @@ struct Renderer::Impl {
                 .minmax = minmaxFrame ? minmax.get() : nullptr,
                 .unshadowed = settings.cullEffects && !effects.shadows,
                 .alwaysEpipolePass = !settings.cullEffects};
-            scatter = effect::addVolumetrics(graph, resources, inputs, scatterTarget);
+            passes::MinmaxIntermediates intermediates;
+            effect::VolumetricsInputs withReadBack = inputs;
+            if (settings.readIntermediates && minmaxFrame) {
+                withReadBack.minmaxIntermediates = &intermediates;
+            }
+            scatter = effect::addVolumetrics(graph, resources, withReadBack, scatterTarget);
+            if (withReadBack.minmaxIntermediates != nullptr) {
+                addReadBack(graph, context, outputs, "shadow-map", shadowMap);
+                addReadBack(graph, context, outputs, "rectified", intermediates.rectified);
+                addReadBack(graph, context, outputs, "tree", intermediates.tree);
+                addReadBack(graph, context, outputs, "rectified-T", intermediates.t);
+                addReadBack(graph, context, outputs, "prefix", intermediates.prefix);
+            }
         }
         fg::ImageHandle displayTarget;
         if (wantsDisplay(settings)) {
@@ -293,6 +342,16 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     }
     result.passes = medianTimes(frames);
 
+    for (const auto& [name, copy] : outputs.intermediates) {
+        ReadBackImage& image = result.intermediates[name];
+        image.width = copy.desc.width;
+        image.height = copy.desc.height;
+        image.layers = copy.desc.layers;
+        image.channels = vk::texelSize(copy.desc.format) / 4;
+        image.texels.resize(size_t(image.width) * image.height * image.layers * image.channels);
+        std::memcpy(image.texels.data(), copy.buffer->mapped(),
+                    image.texels.size() * sizeof(float));
+    }
     const fg::Access& readable = fg::access::kTransferSrc;
     if (!runsOnCpu(settings.method)) {
         const std::vector<float> aov = vk::readbackFloats(impl.context, *outputs.aov, readable);

@@ -3,6 +3,7 @@
 // scattering, composite), runs it on the device and reads the requested AOV back.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,13 @@ struct MinmaxReport {
     std::vector<uint8_t> status;
 };
 
+/// An image of the graph read back whole: texel (x, y) of layer l at
+/// ((l * height + y) * width + x) * channels, row 0 as the GPU stores it (not flipped).
+struct ReadBackImage {
+    uint32_t width = 0, height = 0, layers = 0, channels = 0;
+    std::vector<float> texels;
+};
+
 struct FrameResult {
     FloatImage image;  ///< the requested AOV, channels R,G,B
     /// With RenderSettings::display on the final AOV: sRGB codes, RGB, row 0 at the top.
@@ -50,6 +58,9 @@ struct FrameResult {
     /// With --method incremental: what the CPU method did; its wall ms (readback excluded)
     /// are the median of the timed runs when timed (Renderer::render).
     std::optional<minmax::IncrementalStats> incremental;
+    /// With RenderSettings::readIntermediates: by name, "shadow-map", "rectified" (level 0 of
+    /// the tree atlas), "tree", "rectified-T", "prefix" (as far as the frame has them).
+    std::map<std::string, ReadBackImage> intermediates;
 };
 
 class Renderer {

@@ -75,6 +75,12 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
                                                             forms[MinmaxPass::Prefix])
                                         : tables.second;
     }
+    if (inputs.intermediates != nullptr) {
+        *inputs.intermediates = {.rectified = rectified.tree,
+                                 .tree = scatter.tree,
+                                 .t = rectified.t,
+                                 .prefix = state.textured ? scatter.prefix : fg::ImageHandle{}};
+    }
     if (!walked) {
         return mp::addUnshadowedScatter(graph, env, scatter, forms[MinmaxPass::Unshadowed]);
     }

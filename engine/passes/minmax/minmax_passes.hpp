@@ -23,6 +23,14 @@
 
 namespace vs::passes {
 
+/// The images between the passes, for tests that read them back (MinmaxInputs::intermediates).
+struct MinmaxIntermediates {
+    fg::ImageHandle rectified;  ///< "minmax-tree" as rectify left it: level 0 (S) only
+    fg::ImageHandle tree;       ///< "minmax-tree" with every level (the walk's input)
+    fg::ImageHandle t;          ///< "rectified-T" (spot lights)
+    fg::ImageHandle prefix;     ///< a spot light's per-row sums (the last prefix pass's)
+};
+
 struct MinmaxInputs {
     uint32_t width = 0;
     uint32_t height = 0;
@@ -37,6 +45,8 @@ struct MinmaxInputs {
     bool alwaysEpipolePass = false;
     /// The form of each logical pass.
     MinmaxForms forms = MinmaxForms::all(fg::PassForm::Fragment);
+    /// Receives the intermediates' handles when not null.
+    MinmaxIntermediates* intermediates = nullptr;
 };
 
 /// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach

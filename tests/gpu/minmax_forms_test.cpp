@@ -1,0 +1,344 @@
+// The two forms of the min-max passes (engine/passes/minmax/minmax_forms.hpp): every pass in
+// fragment form (the DX9 profile), every pass in compute form, and mixed assignments, on each
+// shipped scene (between them every light shape: spot, point, projector spot, directional,
+// nothing in view casting a shadow) and on the unculled graph (rectification without
+// geometry, the epipole march in every frame). Each frame is asserted to have run the forms
+// asked for, and compared:
+//   - the scatter AOV between the forms;
+//   - the intermediates between the forms: the rectified map S, every level of the tree (only
+//     the texels of the level rectangles: the rest of the atlas is never written, and
+//     LVP_POISON_MEMORY fills it), T, a spot light's per-row prefix sums;
+//   - against the CPU twin (engine/minmax): the GPU tree equals buildMinmaxTree of the GPU's
+//     own S exactly; the GPU's S matches rectifyShadowMap on the read-back shadow map.
+//
+// Bounds, measured on lavapipe at 128x96 with the default min-max settings, and why:
+//   - forms: the two forms of a pass run the same GLSL functions; only the prefix sums add in
+//     another order (a workgroup scan against radix-8 log steps). Measured: the scatter AOVs
+//     agree to 2.3e-7 relative L1 (colonnade; projector 4.7e-8; 0 elsewhere), max 2.7e-7 of
+//     the image's largest value; S, the tree and T agree exactly; the prefix tables to 6.1e-8
+//     relative L1, max 3.4e-7 of their largest value. Bound: boundFromMeasured (its
+//     kRoundingFloor, 2e-5, covers float rounding and another compiler's contraction) on L1,
+//     1e-5 of the largest value on the max.
+//   - CPU twin: the tree is min and max of floats, exact. S: the CPU's float atan2/sin/cos
+//     against the shader's, and a shadow-map lookup that can round to the neighbouring texel
+//     at a texel edge: the median texel agrees to float rounding (measured <= 1.1e-6 rad,
+//     bound 1e-5) and a few texels by more (measured <= 0.0014% of them by more than 1e-3
+//     rad, canopy; bound 0.01%: another compiler may move other texels across an edge).
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "gpu/gpu_fixture.hpp"
+#include "image/compare.hpp"
+#include "minmax/minmax_emulator.hpp"
+#include "passes/minmax/tree_atlas.hpp"
+#include "render/renderer.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/light_projection.hpp"
+#include "support/measured_bound.hpp"
+#include "support/pass_forms.hpp"
+
+namespace vs::test {
+namespace {
+
+using fg::PassForm;
+using passes::MinmaxForms;
+using passes::MinmaxPass;
+
+constexpr double kMaxOfLargest = 1e-5;  // forms: max |a - b| over the largest |value|
+// CPU twin, S: the fraction of texels more than 1e-3 rad from the CPU's (header comment).
+constexpr double kSOffFraction = 1e-4;
+
+scene::Scene shipped(const std::string& name) {
+    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
+                            name);
+}
+
+struct Case {
+    const char* scene;
+    bool cullEffects;
+};
+
+std::string caseName(const Case& c) {
+    return std::filesystem::path(c.scene).stem().string() + (c.cullEffects ? "" : "_unculled");
+}
+
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << caseName(c);
+}
+
+/// The forms a frame is rendered in: every pass fragment, every pass compute, and two mixes
+/// (each pass in the other form in the second), so that every pair of neighbouring passes
+/// meets in both orders.
+struct Assignment {
+    const char* name;
+    MinmaxForms forms;
+};
+
+std::vector<Assignment> assignments() {
+    MinmaxForms mixed = MinmaxForms::all(PassForm::Fragment);
+    mixed[MinmaxPass::Rectify] = PassForm::Compute;
+    mixed[MinmaxPass::Prefix] = PassForm::Compute;
+    mixed[MinmaxPass::Epipole] = PassForm::Compute;
+    MinmaxForms mixedOther = MinmaxForms::all(PassForm::Compute);
+    for (size_t i = 0; i < passes::kMinmaxPassCount; ++i) {
+        mixedOther.forms[i] =
+            mixed.forms[i] == PassForm::Compute ? PassForm::Fragment : PassForm::Compute;
+    }
+    return {{"fragment", MinmaxForms::all(PassForm::Fragment)},
+            {"compute", MinmaxForms::all(PassForm::Compute)},
+            {"mixed", mixed},
+            {"mixed-other", mixedOther}};
+}
+
+render::RenderSettings settingsFor(const Case& c, const MinmaxForms& forms) {
+    render::RenderSettings s;
+    s.width = 128;
+    s.height = 96;
+    s.method = render::Method::Minmax;
+    s.aov = render::Aov::Scatter;
+    s.cullEffects = c.cullEffects;
+    s.readIntermediates = true;
+    for (size_t i = 0; i < passes::kMinmaxPassCount; ++i) {
+        s.passForms[std::string(passes::kMinmaxPassNames[i])] = forms.forms[i];
+    }
+    return s;
+}
+
+/// The logical pass a graph pass belongs to, or none (shadow map, camera, upload, read-backs).
+std::optional<MinmaxPass> logicalPass(const std::string& name) {
+    if (name == "rectify") {
+        return MinmaxPass::Rectify;
+    }
+    if (name == "minmax tree" || name == "minmax merge" || name.starts_with("minmax level")) {
+        return MinmaxPass::Tree;
+    }
+    if (name.starts_with("prefix")) {
+        return MinmaxPass::Prefix;
+    }
+    if (name == "minmax scatter") {
+        return MinmaxPass::Scatter;
+    }
+    if (name == "epipole march") {
+        return MinmaxPass::Epipole;
+    }
+    if (name == "minmax unshadowed scatter") {
+        return MinmaxPass::Unshadowed;
+    }
+    return std::nullopt;
+}
+
+/// Every min-max pass of the frame ran in the form asked for, and the frame has a scatter pass.
+void expectForms(const render::FrameResult& frame, const MinmaxForms& forms,
+                 const std::string& label) {
+    bool scattered = false;
+    for (const RanPass& pass : passesThatRan(frame.graphText)) {
+        const std::optional<MinmaxPass> logical = logicalPass(pass.name);
+        if (!logical) {
+            continue;
+        }
+        scattered =
+            scattered || *logical == MinmaxPass::Scatter || *logical == MinmaxPass::Unshadowed;
+        EXPECT_TRUE(ranInForm(frame, pass.name, forms[*logical])) << label;
+    }
+    EXPECT_TRUE(scattered) << label << ": no scattering pass ran\n" << frame.graphText;
+}
+
+struct Difference {
+    double relativeL1 = 0.0;
+    double maxOfLargest = 0.0;  ///< max |a - b| / max |b|
+};
+
+Difference difference(std::span<const float> a, std::span<const float> b) {
+    double sum = 0.0, sumB = 0.0, maxDiff = 0.0, largest = 0.0;
+    for (size_t i = 0; i < b.size(); ++i) {
+        const double d = std::abs(double(a[i]) - double(b[i]));
+        sum += d;
+        sumB += std::abs(double(b[i]));
+        maxDiff = std::max(maxDiff, d);
+        largest = std::max(largest, std::abs(double(b[i])));
+    }
+    return {sumB > 0.0 ? sum / sumB : sum, largest > 0.0 ? maxDiff / largest : maxDiff};
+}
+
+size_t nonFinite(std::span<const float> values) {
+    return size_t(
+        std::count_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }));
+}
+
+std::vector<float> rgb(const FloatImage& image) {
+    std::vector<float> out;
+    for (uint32_t y = 0; y < image.height; ++y) {
+        for (uint32_t x = 0; x < image.width; ++x) {
+            for (uint32_t c = 0; c < 3; ++c) {
+                out.push_back(image.at(x, y, c));
+            }
+        }
+    }
+    return out;
+}
+
+/// The (min, max) texels of every tree level's rectangle, level by level, row by row: what
+/// the passes write (the rest of the atlas is never written).
+std::vector<float> treeTexels(const render::ReadBackImage& atlasImage,
+                              const passes::TreeAtlas& atlas, uint32_t slices, size_t levels) {
+    std::vector<float> out;
+    for (size_t k = 0; k < levels; ++k) {
+        for (uint32_t r = 0; r < slices; ++r) {
+            for (uint32_t n = 0; n < atlas.width[k]; ++n) {
+                const size_t at =
+                    (size_t(atlas.origin[k].y + r) * atlasImage.width + atlas.origin[k].x + n) * 2;
+                out.push_back(atlasImage.texels[at]);
+                out.push_back(atlasImage.texels[at + 1]);
+            }
+        }
+    }
+    return out;
+}
+
+/// The RGBA texels of the columns x slices rectangle at the atlas origin (T).
+std::vector<float> levelZeroTexels(const render::ReadBackImage& image, uint32_t columns,
+                                   uint32_t slices) {
+    std::vector<float> out;
+    for (uint32_t r = 0; r < slices; ++r) {
+        const size_t row = size_t(r) * image.width * image.channels;
+        out.insert(out.end(), image.texels.begin() + long(row),
+                   image.texels.begin() + long(row + size_t(columns) * image.channels));
+    }
+    return out;
+}
+
+const render::ReadBackImage* find(const render::FrameResult& frame, const std::string& name) {
+    auto found = frame.intermediates.find(name);
+    return found == frame.intermediates.end() ? nullptr : &found->second;
+}
+
+class MinmaxFormsParity : public GpuTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
+    const Case c = GetParam();
+    const scene::Scene scene = shipped(c.scene);
+    render::Renderer renderer(context(), scene);
+    const std::vector<Assignment> forms = assignments();
+    std::vector<render::FrameResult> frames;
+    for (const Assignment& a : forms) {
+        frames.push_back(renderer.render(settingsFor(c, a.forms)));
+        expectForms(frames.back(), a.forms, a.name);
+        EXPECT_EQ(countNonFinite(frames.back().image), 0u) << a.name << ": NaN or Inf";
+    }
+    const render::FrameResult& fragment = frames[0];
+    const std::vector<float> reference = rgb(fragment.image);
+    ASSERT_GT(*std::max_element(reference.begin(), reference.end()), 0.0f)
+        << "a black scatter AOV compares nothing";
+
+    const render::RenderSettings base = settingsFor(c, forms[0].forms);
+    const minmax::EpipolarSetup setup =
+        minmax::makeEpipolarSetup(scene, base.width, base.height, base.minmax);
+    const passes::TreeAtlas atlas = passes::layoutTreeAtlas(setup.columns, setup.slices);
+    const render::ReadBackImage* fragmentTree = find(fragment, "tree");
+    const size_t levels = fragmentTree != nullptr ? atlas.width.size() : 0;
+
+    for (size_t i = 1; i < frames.size(); ++i) {
+        const std::string label = fmt::format("{} vs fragment", forms[i].name);
+        const Difference aov = difference(rgb(frames[i].image), reference);
+        std::cout << caseName(c) << " " << label << ": scatter relative L1 " << aov.relativeL1
+                  << ", max " << aov.maxOfLargest << " of the largest\n";
+        EXPECT_LE(aov.relativeL1, boundFromMeasured(2.3e-7)) << label;
+        EXPECT_LE(aov.maxOfLargest, kMaxOfLargest) << label;
+
+        for (const char* name : {"rectified", "tree", "rectified-T", "prefix"}) {
+            const render::ReadBackImage* a = find(frames[i], name);
+            const render::ReadBackImage* b = find(fragment, name);
+            ASSERT_EQ(a == nullptr, b == nullptr) << label << ": " << name;
+            if (a == nullptr) {
+                continue;
+            }
+            std::vector<float> ta, tb;
+            if (std::string(name) == "tree" || std::string(name) == "rectified") {
+                const size_t n = std::string(name) == "tree" ? levels : 1;
+                ta = treeTexels(*a, atlas, setup.slices, n);
+                tb = treeTexels(*b, atlas, setup.slices, n);
+            } else if (std::string(name) == "rectified-T") {
+                ta = levelZeroTexels(*a, setup.columns, setup.slices);
+                tb = levelZeroTexels(*b, setup.columns, setup.slices);
+            } else {
+                ta = a->texels;  // the prefix table is written whole
+                tb = b->texels;
+            }
+            EXPECT_EQ(nonFinite(ta), 0u) << label << ": " << name;
+            const Difference d = difference(ta, tb);
+            std::cout << "  " << name << ": relative L1 " << d.relativeL1 << ", max "
+                      << d.maxOfLargest << " of the largest\n";
+            EXPECT_LE(d.relativeL1, boundFromMeasured(6.1e-8)) << label << ": " << name;
+            EXPECT_LE(d.maxOfLargest, kMaxOfLargest) << label << ": " << name;
+        }
+    }
+
+    // The CPU twin, on the fragment frame (the forms agree with it, above).
+    const render::ReadBackImage* rectified = find(fragment, "rectified");
+    if (rectified == nullptr) {
+        return;  // unshadowed point or directional light: nothing rectified
+    }
+    minmax::RectifiedMap gpuS{.slices = setup.slices, .columns = setup.columns};
+    for (uint32_t r = 0; r < setup.slices; ++r) {
+        for (uint32_t j = 0; j < setup.columns; ++j) {
+            gpuS.s.push_back(rectified->texels[(size_t(r) * rectified->width + j) * 2]);
+        }
+    }
+    if (fragmentTree != nullptr) {
+        const minmax::MinmaxTree cpuTree = minmax::buildMinmaxTree(gpuS);
+        ASSERT_EQ(cpuTree.levels, levels);
+        size_t mismatches = 0;
+        for (size_t k = 1; k < levels; ++k) {
+            for (uint32_t r = 0; r < setup.slices; ++r) {
+                for (uint32_t n = 0; n < atlas.width[k]; ++n) {
+                    const glm::vec2 cpu = minmax::minmaxNode(cpuTree, gpuS, r, uint32_t(k), n);
+                    const size_t at = (size_t(atlas.origin[k].y + r) * fragmentTree->width +
+                                       atlas.origin[k].x + n) *
+                                      2;
+                    mismatches +=
+                        cpu.x != fragmentTree->texels[at] || cpu.y != fragmentTree->texels[at + 1];
+                }
+            }
+        }
+        EXPECT_EQ(mismatches, 0u) << "tree nodes that differ from buildMinmaxTree of the GPU's S";
+    }
+    const render::ReadBackImage* shadow = find(fragment, "shadow-map");
+    if (shadow == nullptr) {
+        return;  // no geometry: S is pi everywhere, checked between the forms above
+    }
+    const scene::LightProjection projection = scene::makeLightProjection(scene);
+    const minmax::ShadowMapView map{&projection, shadow->width, shadow->texels};
+    const minmax::RectifiedMap cpuS =
+        minmax::rectifyShadowMap(scene, setup, map, /*textured=*/false);
+    size_t off = 0;
+    std::vector<double> errors;
+    for (size_t i = 0; i < cpuS.s.size(); ++i) {
+        const double e = std::abs(double(cpuS.s[i]) - double(gpuS.s[i]));
+        errors.push_back(e);
+        off += e > 1e-3;
+    }
+    std::nth_element(errors.begin(), errors.begin() + long(errors.size() / 2), errors.end());
+    const double fraction = double(off) / double(cpuS.s.size());
+    std::cout << caseName(c) << " S vs rectifyShadowMap: median " << errors[errors.size() / 2]
+              << " rad, " << fraction * 100.0 << "% of texels off by > 1e-3 rad\n";
+    EXPECT_LE(errors[errors.size() / 2], 1e-5);
+    EXPECT_LE(fraction, kSOffFraction);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxFormsParity,
+                         ::testing::Values(Case{"colonnade.gltf", true},
+                                           Case{"window_room.gltf", true},
+                                           Case{"projector.gltf", true}, Case{"canopy.gltf", true},
+                                           Case{"unshadowed.gltf", true},
+                                           Case{"unshadowed.gltf", false},
+                                           Case{"canopy.gltf", false}),
+                         [](const auto& p) { return caseName(p.param); });
+
+}  // namespace
+}  // namespace vs::test
