@@ -13,12 +13,12 @@
 //
 // Bounds, measured on lavapipe at 128x96 with the default min-max settings, and why:
 //   - forms: the two forms of a pass run the same GLSL functions; only the prefix sums add in
-//     another order (a workgroup scan against radix-8 log steps). Measured: the scatter AOVs
-//     agree to 2.3e-7 relative L1 (colonnade; projector 4.7e-8; 0 elsewhere), max 2.7e-7 of
-//     the image's largest value; S, the tree and T agree exactly; the prefix tables to 6.1e-8
-//     relative L1, max 3.4e-7 of their largest value. Bound: boundFromMeasured (its
-//     kRoundingFloor, 2e-5, covers float rounding and another compiler's contraction) on L1,
-//     1e-5 of the largest value on the max.
+//     another order (chunk sums and a scan of the chunk totals against radix-8 log steps).
+//     Measured: the scatter AOVs agree to 3.6e-7 relative L1 (colonnade; projector 8.7e-8; 0
+//     elsewhere), max 5.3e-7 of the image's largest value; S, the tree and T agree exactly;
+//     the prefix tables to 9.1e-8 relative L1, max 5.1e-7 of their largest value. Bound:
+//     boundFromMeasured (its kRoundingFloor, 2e-5, covers float rounding and another compiler's
+//     contraction) on L1, 1e-5 of the largest value on the max.
 //   - CPU twin: the tree is min and max of floats, exact. S: the CPU's float atan2/sin/cos
 //     against the shader's, and a shadow-map lookup that can round to the neighbouring texel
 //     at a texel edge: the median texel agrees to float rounding (measured <= 1.1e-6 rad,
@@ -248,7 +248,7 @@ TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
         const Difference aov = difference(rgb(frames[i].image), reference);
         std::cout << caseName(c) << " " << label << ": scatter relative L1 " << aov.relativeL1
                   << ", max " << aov.maxOfLargest << " of the largest\n";
-        EXPECT_LE(aov.relativeL1, boundFromMeasured(2.3e-7)) << label;
+        EXPECT_LE(aov.relativeL1, boundFromMeasured(3.6e-7)) << label;
         EXPECT_LE(aov.maxOfLargest, kMaxOfLargest) << label;
 
         for (const char* name : {"rectified", "tree", "rectified-T", "prefix"}) {
@@ -274,7 +274,7 @@ TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
             const Difference d = difference(ta, tb);
             std::cout << "  " << name << ": relative L1 " << d.relativeL1 << ", max "
                       << d.maxOfLargest << " of the largest\n";
-            EXPECT_LE(d.relativeL1, boundFromMeasured(6.1e-8)) << label << ": " << name;
+            EXPECT_LE(d.relativeL1, boundFromMeasured(9.1e-8)) << label << ": " << name;
             EXPECT_LE(d.maxOfLargest, kMaxOfLargest) << label << ": " << name;
         }
     }

@@ -25,7 +25,7 @@ fg::ImageHandle addPrefixSums(fg::FrameGraph& graph, const Env& env, fg::ImageHa
             b.read(t, sampled);
             b.read(gammaColumn, sampled);
             const fg::ImageHandle image = b.create("prefix-sums", desc);
-            prefix = b.write(image, fg::access::kStorageWriteCompute);
+            prefix = b.write(image, kStorageReadWriteCompute);
             const uint32_t rows = desc.height;
             return [env, t, gammaColumn, image, rows](fg::PassContext& ctx) {
                 const vk::Pipeline& pipeline =
