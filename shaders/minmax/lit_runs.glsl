@@ -30,19 +30,19 @@ vec3 gSum;
 
 #if !defined(SCATTER_DIRECTIONAL)
 vec2 pSize() {
-    float rows = mm.lanes.y * mm.lanes.x * (mm.tree.w > 0.5 ? mm.grid.x : 1.0);
-    return vec2(mm.tree.w > 0.5 ? mm.prefix.y : mm.grid.y + 1.0, rows);
+    float rows = mm.sumChannels * mm.groups * (mm.textured > 0.5 ? mm.slices : 1.0);
+    return vec2(mm.textured > 0.5 ? mm.prefixWidth : mm.columns + 1.0, rows);
 }
 
 // P of table row y at continuous column coordinate x: texel i holds column edge
-// min(i k, columns) (k = mm.prefix.x; 1 for every table but a spot falloff's per-row sums),
+// min(i k, columns) (k = mm.prefixStride; 1 for every table but a spot falloff's per-row sums),
 // linear between.
 vec4 prefix(float y, float x) {
     vec2 size = pSize();
-    float k = mm.tree.w > 0.5 ? mm.prefix.x : 1.0;
+    float k = mm.textured > 0.5 ? mm.prefixStride : 1.0;
     float i0 = min(floor(x / k), size.x - 2.0);
     float e0 = i0 * k;
-    float f = (x - e0) / (min(e0 + k, mm.grid.y) - e0);
+    float f = (x - e0) / (min(e0 + k, mm.columns) - e0);
     return mix(texel(pTable, i0, y, size), texel(pTable, i0 + 1.0, y, size), f);
 }
 #endif
@@ -65,8 +65,8 @@ float expm1f(float x) {
 float gRunStart;
 
 void addRun(float a, float b) {
-    float sa = a * mm.grid.z / gSinBeta;
-    float sb = b * mm.grid.z / gSinBeta;
+    float sa = a * mm.columnWidth / gSinBeta;
+    float sb = b * mm.columnWidth / gSinBeta;
     for (int c = 0; c < 3; ++c) {
         float st = frame.sigmaT[c];
         gSum[c] += st > 0.0 ? exp(-st * sa) * -expm1f(-st * (sb - sa)) / st : sb - sa;
@@ -87,19 +87,19 @@ void closeAtEnd(float xEnd) { addRun(gRunStart, xEnd); }
 vec4 gAcc[kMaxLaneGroups];
 
 float laneRow(int c, int g) {
-    float lane = float(c) * mm.lanes.x + float(g);
-    return mm.tree.w > 0.5 ? lane * mm.grid.x + gRow : lane;
+    float lane = float(c) * mm.groups + float(g);
+    return mm.textured > 0.5 ? lane * mm.slices + gRow : lane;
 }
 
 // Constant trip counts, unrolled: every array index is then a constant, which keeps the
 // arrays in registers (a dynamic index makes lavapipe gather from memory, per lane).
 // Column edge x: one exact texel, or two in a strided table (the branch is uniform).
 void addEdge(float x, float sign) {
-    bool strided = mm.tree.w > 0.5 && mm.prefix.x > 1.5;
+    bool strided = mm.textured > 0.5 && mm.prefixStride > 1.5;
     vec2 size = pSize();
     [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
         [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
-            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+            if (float(c) < mm.sumChannels && float(g) < mm.groups) {
                 float y = laneRow(c, g);
                 vec4 p = strided ? prefix(y, x) : texel(pTable, x, y, size);
                 gAcc[c * kMaxGroups + g] += sign * p;
@@ -111,7 +111,7 @@ void addEdge(float x, float sign) {
 void closeAtEnd(float xEnd) {
     [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
         [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
-            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+            if (float(c) < mm.sumChannels && float(g) < mm.groups) {
                 gAcc[c * kMaxGroups + g] += prefix(laneRow(c, g), xEnd);
             }
         }
@@ -120,10 +120,10 @@ void closeAtEnd(float xEnd) {
 
 // gSum[c] = sum over lane groups of B . accumulated P.
 void sumLanes() {
-    bool kernelPerChannel = mm.lanes.z > 1.5;
+    bool kernelPerChannel = mm.kernelChannels > 1.5;
     [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
         [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
-            if (float(c) < mm.lanes.y && float(g) < mm.lanes.x) {
+            if (float(c) < mm.sumChannels && float(g) < mm.groups) {
                 vec4 b = kernelPerChannel ? gB[c * kMaxGroups + g] : gB[g];
                 gSum[c] += dot(b, gAcc[c * kMaxGroups + g]);
             }
@@ -137,27 +137,27 @@ void sumLanes() {
 // column coordinate.
 float beginRay(vec3 v, float surfaceDistance, out float cosBeta) {
     float d = rayLength(v, surfaceDistance);
-    cosBeta = dot(v, mm.l.xyz);
-    gSinBeta = length(cross(v, mm.l.xyz));
+    cosBeta = dot(v, mm.l);
+    gSinBeta = length(cross(v, mm.l));
     gBeta = atan(gSinBeta, cosBeta);
-    float alpha = atan(dot(v, mm.u2.xyz), dot(v, mm.u1.xyz));
+    float alpha = atan(dot(v, mm.u2), dot(v, mm.u1));
     gRow = nearestRow(rowCoordinate(alpha));
-    return clamp(endCoordinate(gSinBeta, cosBeta, d) / mm.grid.z, 0.0, mm.grid.y);
+    return clamp(endCoordinate(gSinBeta, cosBeta, d) / mm.columnWidth, 0.0, mm.columns);
 }
 
 // B of this pixel's beta, per lane group, interpolated between the table's rows.
 void loadKernel() {
 #if !defined(SCATTER_DIRECTIONAL)
-    float bSize = mm.tables.w;
-    float bc = clamp((gBeta - mm.tables.y) / max(mm.tables.z - mm.tables.y, 1e-30), 0.0, 1.0) *
+    float bSize = mm.betaTableSize;
+    float bc = clamp((gBeta - mm.betaStart) / max(mm.betaEnd - mm.betaStart, 1e-30), 0.0, 1.0) *
                (bSize - 1.0);
     float b0 = min(floor(bc), bSize - 2.0);
     float bf = bc - b0;
-    vec2 bSizes = vec2(bSize, mm.lanes.z * mm.lanes.x);
+    vec2 bSizes = vec2(bSize, mm.kernelChannels * mm.groups);
     [[unroll]] for (int c = 0; c < kChannelLoop; ++c) {
         [[unroll]] for (int g = 0; g < kGroupLoop; ++g) {
-            if (float(c) < mm.lanes.z && float(g) < mm.lanes.x) {
-                float row = float(c) * mm.lanes.x + float(g);
+            if (float(c) < mm.kernelChannels && float(g) < mm.groups) {
+                float row = float(c) * mm.groups + float(g);
                 gB[c * kMaxGroups + g] =
                     mix(texel(bTable, b0, row, bSizes), texel(bTable, b0 + 1.0, row, bSizes), bf);
             }
@@ -182,7 +182,7 @@ vec3 scatteredRadiance(float cosBeta) {
            frame.lightIntensity.rgb * gSum;
 #else
     sumLanes();
-    vec3 sums = mm.lanes.y > 1.5 ? gSum : gSum.xxx;
-    return mm.scale.rgb * sums / (mm.l.w * gSinBeta);
+    vec3 sums = mm.sumChannels > 1.5 ? gSum : gSum.xxx;
+    return mm.scale * sums / (mm.lightDistance * gSinBeta);
 #endif
 }

@@ -25,8 +25,8 @@ shared vec2 roots[2][256];
 
 void main() {
     uint row = gl_WorkGroupID.x;
-    uint columns = uint(mm.grid.y);
-    uint levels = uint(mm.tree.x);
+    uint columns = uint(mm.columns);
+    uint levels = uint(mm.levels);
     uint thread = gl_LocalInvocationID.x;
     uint blocks = (columns + kBlock - 1u) / kBlock;
     uint blockLevels = min(kBlockLevels, levels - 1u);

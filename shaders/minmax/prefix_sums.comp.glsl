@@ -21,7 +21,7 @@ shared vec4 totals[kThreads];
 
 void main() {
     uint row = gl_WorkGroupID.x;
-    uint width = uint(mm.prefix.y);  // C + 1 texels
+    uint width = uint(mm.prefixWidth);  // C + 1 texels
     uint thread = gl_LocalInvocationID.x;
     uint chunk = (width + kThreads - 1u) / kThreads;
     uint first = thread * chunk;

@@ -12,24 +12,24 @@ layout(set = 0, binding = 2) uniform sampler2D gammaColumn;  // columns x kernel
 const int kMaxStride = 8;
 
 vec4 prefixTerm(float j, float y) {
-    float lane = floor(y / mm.grid.x);
-    float r = y - lane * mm.grid.x;
-    float c = floor(lane / mm.lanes.x);
-    float g = lane - c * mm.lanes.x;
+    float lane = floor(y / mm.slices);
+    float r = y - lane * mm.slices;
+    float c = floor(lane / mm.groups);
+    float g = lane - c * mm.groups;
     vec4 term = vec4(0.0);
     if (j < 0.5) {
         return term;
     }
-    // Texel j >= 1 sums the columns [(j - 1) k, min(j k, columns)) (k = mm.prefix.x).
-    float kernelLane = (mm.lanes.z > 1.5 ? c * mm.lanes.x : 0.0) + g;
+    // Texel j >= 1 sums the columns [(j - 1) k, min(j k, columns)) (k = mm.prefixStride).
+    float kernelLane = (mm.kernelChannels > 1.5 ? c * mm.groups : 0.0) + g;
     for (int m = 0; m < kMaxStride; ++m) {
-        float column = (j - 1.0) * mm.prefix.x + float(m);
-        if (float(m) >= mm.prefix.x || column >= mm.grid.y) {
+        float column = (j - 1.0) * mm.prefixStride + float(m);
+        if (float(m) >= mm.prefixStride || column >= mm.columns) {
             break;
         }
-        vec3 t = texel(lightFactor, column, r, vec2(mm.tree.y, mm.lanes.w)).rgb;
+        vec3 t = texel(lightFactor, column, r, vec2(mm.atlasWidth, mm.atlasHeight)).rgb;
         vec4 gamma =
-            texel(gammaColumn, column, kernelLane, vec2(mm.grid.y, mm.lanes.z * mm.lanes.x));
+            texel(gammaColumn, column, kernelLane, vec2(mm.columns, mm.kernelChannels * mm.groups));
         term += t[int(c)] * gamma;
     }
     return term;

@@ -30,9 +30,9 @@ float biased(float stored) {
 // epipolar plane, and g, the centre of its column (gamma, or the offset h of a directional
 // light).
 void texelRay(vec2 at, out vec3 w, out float g) {
-    float alpha = mm.u1.w + (at.y + 0.5) / mm.grid.x * mm.u2.w;
-    w = cos(alpha) * mm.u1.xyz + sin(alpha) * mm.u2.xyz;
-    g = (at.x + 0.5) * mm.grid.z;
+    float alpha = mm.alphaStart + (at.y + 0.5) / mm.slices * mm.alphaSpan;
+    w = cos(alpha) * mm.u1 + sin(alpha) * mm.u2;
+    g = (at.x + 0.5) * mm.columnWidth;
 }
 
 float rectifiedValue(vec2 at) {
@@ -58,7 +58,7 @@ float rectifiedValue(vec2 at) {
         }
     }
 #else
-    vec3 dir = -mm.l.xyz * cos(g) + w * sin(g);
+    vec3 dir = -mm.l * cos(g) + w * sin(g);
     float stored = 1.0e30;
     bool inMap = true;
 #if defined(SHADOW_NONE)
@@ -80,7 +80,7 @@ float rectifiedValue(vec2 at) {
         rectified = kPi;  // nothing occludes this light ray
     } else {
         float t = biased(stored);
-        rectified = atan(t * sin(g), mm.l.w - t * cos(g));
+        rectified = atan(t * sin(g), mm.lightDistance - t * cos(g));
     }
 #endif
     return rectified;
@@ -92,7 +92,7 @@ vec4 rectifiedLightFactor(vec2 at) {
     vec3 w;
     float g;
     texelRay(at, w, g);
-    vec3 dir = -mm.l.xyz * cos(g) + w * sin(g);
+    vec3 dir = -mm.l * cos(g) + w * sin(g);
     return vec4(spotFalloff(dir) * projectorColour(dir), 0.0);
 }
 #endif
@@ -100,7 +100,7 @@ vec4 rectifiedLightFactor(vec2 at) {
 #if defined(COMPUTE_FORM)
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
-    if (float(texel.x) >= mm.grid.y || float(texel.y) >= mm.grid.x) {
+    if (float(texel.x) >= mm.columns || float(texel.y) >= mm.slices) {
         return;  // level 0 is columns x slices
     }
     float s = rectifiedValue(vec2(texel));

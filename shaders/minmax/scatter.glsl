@@ -22,7 +22,7 @@ layout(set = 0, binding = 4) uniform sampler2D tree;  // S and every level (tree
 vec2 readNode(float size, float inverseSize, float index) {
     vec2 origin = levelOrigin(size, inverseSize);
     vec2 at = vec2(origin.x + index, origin.y + gRow) + 0.5;
-    return textureLod(tree, at * mm.inverseAtlas.xy, 0.0).rg;
+    return textureLod(tree, at * mm.inverseAtlas, 0.0).rg;
 }
 
 float readS(float column) { return readNode(1.0, 1.0, column).r; }
@@ -78,7 +78,7 @@ float gInverseSize;  // 1 / gSize
 float gEnd;
 void climb() {
     for (int k = 0; k < 16; ++k) {
-        if (!(gLevel + 1.0 < mm.tree.x && fract(gC * 0.5 * gInverseSize) == 0.0 &&
+        if (!(gLevel + 1.0 < mm.levels && fract(gC * 0.5 * gInverseSize) == 0.0 &&
               gC + 2.0 * gSize <= gEnd)) {
             break;
         }
@@ -96,7 +96,7 @@ vec4 minmaxScatter(vec2 pixel) {
     float cosBeta;
     float xEnd = beginRay(
         v, textureLod(surfaceDistanceMap, pixel * frame.imageSize.zw, 0.0).r, cosBeta);
-    gEnd = min(floor(xEnd), mm.grid.y - 1.0);
+    gEnd = min(floor(xEnd), mm.columns - 1.0);
 
     loadKernel();
     clearSums();
@@ -110,7 +110,7 @@ vec4 minmaxScatter(vec2 pixel) {
     gInverseSize = 1.0;
     climb();
     bool covered = false;
-    int maxIterations = int(mm.march.z);
+    int maxIterations = int(mm.maxIterations);
     int it = 0;
     // The walk, in rounds that end when eight edges wait: the loop that reads the tree holds
     // no table reads.
@@ -152,7 +152,7 @@ vec4 minmaxScatter(vec2 pixel) {
     float status = 1.0;
     if (gC < gEnd) {
         status = 2.0;
-        float steps = mm.march.w;
+        float steps = mm.fallbackSteps;
         float q = ceil((gEnd + 1.0 - gC) / steps);
         for (int m = 0; m < 4096; ++m) {
             float a = gC + float(m) * q;

@@ -2,5 +2,5 @@
 #extension GL_GOOGLE_include_directive : require
 // Compute form of scatter_epipolar.frag.
 #define COMPUTE_FORM 1
-// Variant: point and spot lights (plain or per-row prefix sums, by mm.tree.w).
+// Variant: point and spot lights (plain or per-row prefix sums, by mm.textured).
 #include "minmax/scatter.glsl"

@@ -48,38 +48,55 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     const minmax::EpipolarSetup& setup = frame.setup;
     const minmax::EpipolarFrame<float> f = setup.frameFloat();
     MinmaxUniforms u{};
-    u.l = glm::vec4(f.l, f.lightDistance);
-    u.u1 = glm::vec4(f.u1, f.alphaStart);
-    u.u2 = glm::vec4(f.u2, f.alphaSpan);
-    u.grid = glm::vec4(f.slices, f.columns, f.columnWidth, f.fullCircle ? 1.0f : 0.0f);
+    u.l = f.l;
+    u.lightDistance = f.lightDistance;
+    u.u1 = f.u1;
+    u.alphaStart = f.alphaStart;
+    u.u2 = f.u2;
+    u.alphaSpan = f.alphaSpan;
+    u.slices = f.slices;
+    u.columns = f.columns;
+    u.columnWidth = f.columnWidth;
+    u.fullCircle = f.fullCircle ? 1.0f : 0.0f;
     const minmax::ScatteringTables* tables = frame.tables();
     if (tables != nullptr) {
-        u.tables = glm::vec4(float(tables->terms), float(tables->betaStart), float(tables->betaEnd),
-                             float(tables->betaTableSize));
+        u.terms = float(tables->terms);
+        u.betaStart = float(tables->betaStart);
+        u.betaEnd = float(tables->betaEnd);
+        u.betaTableSize = float(tables->betaTableSize);
     }
-    u.march = glm::vec4(float(settings.epipoleAngle),
-                        frame.epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f,
-                        float(settings.maxIterations), float(settings.fallbackSteps));
+    u.epipoleAngle = float(settings.epipoleAngle);
+    u.shortRay = frame.epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f;
+    u.maxIterations = float(settings.maxIterations);
+    u.fallbackSteps = float(settings.fallbackSteps);
     const TreeAtlas& atlas = frame.atlas;
-    u.tail = glm::vec4(0.0f);  // x = 0: no tail criterion
-    if (frame.epipolePass && tables != nullptr) {
-        u.tail = glm::vec4(float(minmax::tailThreshold(*tables, settings)),
-                           float(tables->sigmaTMax), float(minmax::kTailAttenuationChange), 0.0f);
+    if (frame.epipolePass && tables != nullptr) {  // else tailGamma = 0: no tail criterion
+        u.tailGamma = float(minmax::tailThreshold(*tables, settings));
+        u.tailSigmaT = float(tables->sigmaTMax);
+        u.tailChange = float(minmax::kTailAttenuationChange);
     }
     const uint32_t coarse = (setup.columns + frame.prefixStride - 1) / frame.prefixStride;
-    u.prefix = glm::vec4(float(frame.prefixStride), float(coarse + 1), 0.0f, 0.0f);
-    u.tree = glm::vec4(float(atlas.width.size()), float(atlas.atlasWidth),
-                       setup.directional ? 1.0f : 0.0f, frame.textured ? 1.0f : 0.0f);
-    u.lanes = glm::vec4(0.0f, 1.0f, 1.0f, float(atlas.atlasHeight));
-    u.scale = glm::vec4(1.0f);
+    u.prefixStride = float(frame.prefixStride);
+    u.prefixWidth = float(coarse + 1);
+    u.levels = float(atlas.width.size());
+    u.atlasWidth = float(atlas.atlasWidth);
+    u.directional = setup.directional ? 1.0f : 0.0f;
+    u.textured = frame.textured ? 1.0f : 0.0f;
+    u.groups = 0.0f;
+    u.sumChannels = 1.0f;
+    u.kernelChannels = 1.0f;
+    u.atlasHeight = float(atlas.atlasHeight);
+    u.scale = glm::vec3(1.0f);
     if (const GpuTables* g = frame.gpuTables()) {
-        u.lanes = glm::vec4(float(g->groups), float(g->sumChannels), float(g->kernelChannels),
-                            float(atlas.atlasHeight));
-        u.scale = glm::vec4(g->scale, 0.0f);
+        u.groups = float(g->groups);
+        u.sumChannels = float(g->sumChannels);
+        u.kernelChannels = float(g->kernelChannels);
+        u.scale = g->scale;
     }
-    u.treeLayout = glm::vec4(atlas.formula, 0.0f);
-    u.inverseAtlas =
-        glm::vec4(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight), 0.0f, 0.0f);
+    u.treeA = atlas.formula.x;
+    u.treeB = atlas.formula.y;
+    u.treeY = atlas.formula.z;
+    u.inverseAtlas = glm::vec2(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight));
     return u;
 }
 

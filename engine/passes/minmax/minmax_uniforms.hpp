@@ -1,26 +1,40 @@
 #pragma once
-// The C++ side of the Minmax uniform block (shaders/minmax/minmax.glsl), std140.
+// The C++ side of the Minmax uniform block: its fields are defined once, for GLSL and C++, in
+// shaders/minmax/minmax_uniforms.glsl.h; below, every field's offset is checked against
+// std140 (a vec3 on 16 bytes, a vec2 on 8), so the struct is the block byte for byte.
+
+#include <cstddef>
 
 #include <glm/glm.hpp>
+
+#include "../../../shaders/minmax/minmax_uniforms.glsl.h"
 
 namespace vs::passes {
 
 struct MinmaxUniforms {
-    glm::vec4 l;       // xyz: unit eye -> light; w = D
-    glm::vec4 u1;      // xyz; w = alphaStart
-    glm::vec4 u2;      // xyz; w = alphaSpan
-    glm::vec4 grid;    // slices, columns, columnWidth, fullCircle
-    glm::vec4 tables;  // terms, betaStart, betaEnd, betaTableSize
-    glm::vec4 march;  // epipoleAngle, short-ray threshold (< 0: none), maxIterations, fallbackSteps
-    glm::vec4 tree;   // levels, atlasWidth, directional, textured
-    glm::vec4 lanes;  // groups, sumChannels, kernelChannels, atlasHeight (gpu_tables.hpp)
-    glm::vec4 scale;  // rgb: multiplies the sums (sigma_s I0 for a shared kernel, else 1)
-    glm::vec4 treeLayout;    // A, B, Y: level k >= 1 starts at (A - B / 2^k, Y) (tree_atlas.hpp)
-    glm::vec4 tail;          // threshold in gamma (0: none), sigma_t max, attenuation change
-                             // (scattering_tables.hpp)
-    glm::vec4 prefix;        // stride k (columns a texel of the per-row P), its width C + 1
-    glm::vec4 inverseAtlas;  // 1 / atlasWidth, 1 / atlasHeight
+#define VS_FLOAT(name) float name = 0.0f;
+#define VS_VEC2(name) glm::vec2 name{0.0f};
+#define VS_VEC3(name) glm::vec3 name{0.0f};
+    VS_MINMAX_UNIFORMS
+#undef VS_FLOAT
+#undef VS_VEC2
+#undef VS_VEC3
 };
-static_assert(sizeof(MinmaxUniforms) == 13 * 16, "must match shaders/minmax/minmax.glsl");
+
+// std140 places each field at the next multiple of its alignment; C++ packs these types
+// at 4 bytes, so the two agree exactly when every field already sits on its alignment.
+#define VS_FLOAT(name) \
+    static_assert(offsetof(MinmaxUniforms, name) % 4 == 0, #name ": std140 float alignment");
+#define VS_VEC2(name)                                      \
+    static_assert(offsetof(MinmaxUniforms, name) % 8 == 0, \
+                  #name ": a vec2 must start on 8 bytes (std140); reorder or pad the block");
+#define VS_VEC3(name)                                       \
+    static_assert(offsetof(MinmaxUniforms, name) % 16 == 0, \
+                  #name ": a vec3 must start on 16 bytes (std140); reorder or pad the block");
+VS_MINMAX_UNIFORMS
+#undef VS_FLOAT
+#undef VS_VEC2
+#undef VS_VEC3
+static_assert(sizeof(MinmaxUniforms) % 16 == 0, "the block's rows are 16 bytes");
 
 }  // namespace vs::passes
