@@ -11,12 +11,12 @@ Usage: effect_culling.py VOLSHADOW SCENES_DIR [--size WxH] [--repeat N] [--round
 """
 
 import argparse
-import json
 import statistics
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+from timed_render import timed_render
 
 # (rule, scene, extra flags): each rule on a shipped scene that has the effect missing.
 CASES = [
@@ -31,11 +31,7 @@ CASES = [
 
 
 def render(volshadow, scene, flags, size, repeat, out_dir):
-    timings = out_dir / "timings.json"
-    command = [volshadow, "render", str(scene), "-o", str(out_dir / "frame.exr"), "--size", size,
-               "--timings", str(timings), "--repeat", str(repeat)] + flags
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    data = json.loads(timings.read_text())
+    data = timed_render(volshadow, scene, flags, size, repeat, out_dir)
     return data["total_ms"], data["cpu_setup_ms"], [p["name"] for p in data["passes"]]
 
 

@@ -12,11 +12,11 @@ Usage: minmax_forms.py VOLSHADOW SCENES_DIR [--size WxH] [--repeat N] [--rounds 
 """
 
 import argparse
-import json
 import statistics
-import subprocess
 import tempfile
 from pathlib import Path
+
+from timed_render import timed_render
 
 SCENES = ["colonnade.gltf", "window_room.gltf", "projector.gltf", "canopy.gltf",
           "unshadowed.gltf"]
@@ -36,12 +36,9 @@ def logical_pass(name):
 
 
 def render(volshadow, scene, form, size, repeat, out_dir):
-    timings = out_dir / "timings.json"
-    command = [volshadow, "render", str(scene), "-o", str(out_dir / "frame.exr"), "--size", size,
-               "--method", "minmax", "--aov", "scatter", "--path", form,
-               "--timings", str(timings), "--repeat", str(repeat)]
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    data = json.loads(timings.read_text())
+    data = timed_render(volshadow, scene,
+                        ["--method", "minmax", "--aov", "scatter", "--path", form], size, repeat,
+                        out_dir)
     per_pass = {}
     for p in data["passes"]:
         key = logical_pass(p["name"])
