@@ -8,6 +8,7 @@
 #include "api/host_view.hpp"
 #include "core/error.hpp"
 #include "dx9/profile.hpp"
+#include "effect/effect_detection.hpp"
 #include "effect/volumetrics.hpp"
 #include "passes/frame_uniforms.hpp"
 #include "passes/host_io/host_io_passes.hpp"
@@ -209,7 +210,9 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
                               .shadowed = light.shadowed,
                               .lightTexture = inputs.light.projectorTexture});
     const bool minmaxMethod = inputs.settings.method == volshadow::Method::Minmax;
-    slot.minmaxFrame = minmaxMethod && medium;
+    // A medium that only absorbs needs no scattering pass (effect_detection.hpp).
+    const bool scattering = medium && effect::scatters(*medium);
+    slot.minmaxFrame = minmaxMethod && scattering;
     if (slot.minmaxFrame) {
         if (!slot.minmax) {
             slot.minmax = std::make_unique<passes::MinmaxState>(context_);
@@ -273,7 +276,7 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
         slot.shadowSource.reset();
     }
     fg::ImageHandle scatter;
-    if (medium) {
+    if (scattering) {
         const effect::VolumetricsInputs volumetrics{
             .width = width,
             .height = height,

@@ -138,12 +138,13 @@ CasterBoxes::CasterBoxes(const scene::Scene& scene) {
     }
 }
 
+bool scatters(const scene::Medium& medium) {
+    return std::max({medium.sigmaS.x, medium.sigmaS.y, medium.sigmaS.z}) > 0.0;
+}
+
 Effects detectEffects(const scene::Scene& scene, const CasterBoxes& casters, double aspect) {
     Effects effects;
-    if (scene.medium) {
-        const glm::dvec3& sigmaS = scene.medium->sigmaS;
-        effects.scattering = std::max({sigmaS.x, sigmaS.y, sigmaS.z}) > 0.0;
-    }
+    effects.scattering = scene.medium && scatters(*scene.medium);
     if (!scene.hasGeometry()) {
         return effects;
     }

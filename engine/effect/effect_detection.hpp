@@ -34,6 +34,9 @@ struct Effects {
     bool shadows = false;
 };
 
+/// Whether `medium` scatters at all (sigma_s > 0 in some channel).
+bool scatters(const scene::Medium& medium);
+
 /// The effects of a frame of `scene` at `aspect` = width / height. The shadow test is
 /// conservative: it may find a shadow that no pixel shows, never miss one. A light's ray to
 /// a visible point can be blocked only by geometry inside the convex hull of the light and

@@ -1,31 +1,3 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The host's two output images: in-scattered radiance and transmittance exp(-sigma_t d), in
-// the host's row order and formats.
-#include "common/frame.glsl"
-#include "host/host_params.glsl"
-
-layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
-layout(set = 0, binding = 4) uniform sampler2D scatterRadiance;
-layout(push_constant) uniform Push {
-    HostOutputParams host;
-};
-
-layout(location = 0) out vec4 scatterOut;
-layout(location = 1) out vec4 transmittanceOut;
-
-void main() {
-    // The host's pixel (x, y) is volshadow's (x, H - 1 - y) when its rows run bottom to top.
-    vec2 pixel = gl_FragCoord.xy;
-    if (host.mode.x > 0.5) {
-        pixel.y = frame.imageSize.y - pixel.y;
-    }
-    vec2 uv = pixel * frame.imageSize.zw;
-    float len = rayLength(cameraRay(pixel), textureLod(surfaceDistanceMap, uv, 0.0).r);
-    vec4 scatter = textureLod(scatterRadiance, uv, 0.0);
-    // mode.z: what alpha carries (passes::ScatterAlpha): 1; the min-max status the scatter
-    // pass wrote; 0, every pixel ray-marched.
-    float alpha = host.mode.z < 0.5 ? 1.0 : (host.mode.z < 1.5 ? scatter.a : 0.0);
-    scatterOut = vec4(scatter.rgb, alpha);
-    transmittanceOut = vec4(exp(-frame.sigmaT.rgb * len), 1.0);
-}
+#include "host/host_output_body.glsl"

@@ -1018,5 +1018,42 @@ TEST_F(HostApi, TheCompositeIntoTheHostsColourIsSurfaceTimesTransmittancePlusSca
     }
 }
 
+TEST_F(HostApi, AMediumThatOnlyAbsorbsRunsNoScatteringPass) {
+    // sigma_s = 0 (docs/architecture.md, "Simulate only what the scene calls for"): no
+    // scattering pass, a black scatter image, the transmittance as volshadow's own renderer
+    // gives it, and the composite one multiplying draw.
+    scene::Scene s = shipped("colonnade.gltf");
+    s.medium->sigmaA += s.medium->sigmaS;
+    s.medium->sigmaS = glm::dvec3(0.0);
+    render::Renderer renderer(context(), s);
+    const FloatImage ownT = renderer.render(ownSettings(render::Aov::Transmittance)).image;
+    const glm::vec3 surface(0.25f, 0.5f, 1.0f);
+    for (const volshadow::Settings& settings : {raymarchSettings(), minmaxSettings()}) {
+        const HostFrame host = renderThroughHost(context(), s, {"d32"}, settings);
+        for (const std::string& pass : host.passes) {
+            EXPECT_TRUE(pass.find("raymarch") == std::string::npos &&
+                        pass.find("minmax") == std::string::npos && pass != "rectify" &&
+                        pass.find("prefix") == std::string::npos && pass != "upload svd tables")
+                << pass;
+        }
+        EXPECT_EQ(countNonFinite(host.transmittance), 0u);
+        EXPECT_EQ(*std::max_element(host.scatter.data.begin(), host.scatter.data.end()), 0.0f);
+        const ImageDiff diffT = compareImages(host.transmittance, ownT);
+        std::cout << "sigma_s 0: host vs own transmittance rel L1 " << diffT.relativeL1 << "\n";
+        EXPECT_LT(diffT.relativeL1, 1.5e-5);  // 2.6e-6 measured; StandardD32...'s bound
+        const HostFrame composite =
+            renderThroughHost(context(), s, {"d32"}, settings, {.compositeOver = surface});
+        EXPECT_EQ(countNonFinite(composite.color), 0u);
+        FloatImage expected = host.transmittance;
+        for (size_t i = 0; i < expected.data.size(); ++i) {
+            expected.data[i] *= surface[int(i % 3)];
+        }
+        const ImageDiff diff = compareImages(composite.color, expected);
+        std::cout << "sigma_s 0: composite rel L1 " << diff.relativeL1 << "\n";
+        // One blended draw rounding to RGBA16F (about 2^-12 relative): 3.8e-4 measured; 1e-3.
+        EXPECT_LT(diff.relativeL1, 1e-3);
+    }
+}
+
 }  // namespace
 }  // namespace vs::test

@@ -127,26 +127,34 @@ void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
                        fg::ImageHandle scatterTarget, fg::ImageHandle transmittanceTarget,
                        VkFormat format, bool flipRows, ScatterAlpha alpha) {
     graph.addPass("host output", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        if (!scatter.valid()) {
+        const bool absorbing = !scatter.valid() && resources.scene.medium.has_value();
+        if (!scatter.valid() && !absorbing) {
             // No medium: nothing scatters and nothing is attenuated; the clears are the output.
             (void)b.writeColor(scatterTarget, 0, fg::LoadOp::Clear, {{0.0f, 0.0f, 0.0f, 1.0f}});
             (void)b.writeColor(transmittanceTarget, 1, fg::LoadOp::Clear,
                                {{1.0f, 1.0f, 1.0f, 1.0f}});
             return {};
         }
-        b.read(scatter, fg::access::kSampledFragment);
+        // A medium that only absorbs (sigma_s = 0): no scattering pass ran; transmittance only.
+        if (!absorbing) {
+            b.read(scatter, fg::access::kSampledFragment);
+        }
         b.read(surfaceDistance, fg::access::kSampledFragment);
         (void)b.writeColor(scatterTarget, 0);
         (void)b.writeColor(transmittanceTarget, 1);
         const HostOutputParams params{
             glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, float(static_cast<int>(alpha)), 0.0f)};
-        return [&resources, scatter, surfaceDistance, format, params](fg::PassContext& ctx) {
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                outputPipeline("host/host_output.frag", {format, format}, vk::Blend::None));
+        return [&resources, scatter, surfaceDistance, format, params,
+                absorbing](fg::PassContext& ctx) {
+            const vk::Pipeline& pipeline = resources.pipelines.graphics(outputPipeline(
+                absorbing ? "host/host_output_no_scatter.frag" : "host/host_output.frag",
+                {format, format}, vk::Blend::None));
             vk::DescriptorWrites writes;
             writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
             writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
-            writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+            if (!absorbing) {
+                writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+            }
             VkCommandBuffer cmd = ctx.commandBuffer();
             pipeline.bind(cmd);
             pipeline.push(cmd, writes);
@@ -161,20 +169,32 @@ void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,
                           fg::ImageHandle colorTarget, VkFormat format, bool flipRows) {
     graph.addPass(
         "host composite", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-            b.read(scatter, fg::access::kSampledFragment);
+            // Without `scatter` (a medium that only absorbs): the transmittance draw alone.
+            const bool absorbing = !scatter.valid();
+            if (!absorbing) {
+                b.read(scatter, fg::access::kSampledFragment);
+            }
             b.read(surfaceDistance, fg::access::kSampledFragment);
             // The surface the host drew stays: the draws blend onto it.
             (void)b.writeColor(colorTarget, 0, fg::LoadOp::Load);
             const float flip = flipRows ? 1.0f : 0.0f;
-            return [&resources, scatter, surfaceDistance, format, flip](fg::PassContext& ctx) {
+            return [&resources, scatter, surfaceDistance, format, flip,
+                    absorbing](fg::PassContext& ctx) {
                 vk::DescriptorWrites writes;
                 writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
                 writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
-                writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+                if (!absorbing) {
+                    writes.sampled(4, ctx.image(scatter).view, resources.nearest);
+                }
                 VkCommandBuffer cmd = ctx.commandBuffer();
                 for (const vk::Blend blend : {vk::Blend::Multiply, vk::Blend::Add}) {
+                    if (absorbing && blend == vk::Blend::Add) {
+                        break;
+                    }
                     const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                        outputPipeline("host/host_composite.frag", {format}, blend));
+                        outputPipeline(absorbing ? "host/host_composite_no_scatter.frag"
+                                                 : "host/host_composite.frag",
+                                       {format}, blend));
                     const HostOutputParams params{
                         glm::vec4(flip, blend == vk::Blend::Multiply ? 1.0f : 0.0f, 0.0f, 0.0f)};
                     pipeline.bind(cmd);

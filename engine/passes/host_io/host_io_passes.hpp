@@ -36,13 +36,15 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
                                     fg::ImageHandle target = {});
 
 /// Writes the host's scatter and transmittance images (format `format`), the scatter's alpha
-/// as `alpha` says; without `scatter` (no medium) it clears them to 0 and 1.
+/// as `alpha` says; without `scatter` it clears them to 0 and 1 (no medium), or writes the
+/// transmittance and a black scatter (a medium with sigma_s = 0: no scattering pass).
 void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
                        fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
                        fg::ImageHandle scatterTarget, fg::ImageHandle transmittanceTarget,
                        VkFormat format, bool flipRows, ScatterAlpha alpha = ScatterAlpha::One);
 
-/// Blends the medium into the host's colour target (format `format`, holding the surface).
+/// Blends the medium into the host's colour target (format `format`, holding the surface);
+/// without `scatter` (sigma_s = 0) only its transmittance.
 void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,
                           fg::ImageHandle scatter, fg::ImageHandle surfaceDistance,
                           fg::ImageHandle colorTarget, VkFormat format, bool flipRows);

@@ -1,0 +1,37 @@
+// The composite into the host's colour target by fixed-function blending, in two draws:
+// colour *= transmittance (blend ZERO, SRC_COLOR), then colour += in-scattering (ONE, ONE).
+// NO_SCATTER (sigma_s = 0): the first draw only.
+#include "common/frame.glsl"
+#include "host/host_params.glsl"
+
+layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
+#if !defined(NO_SCATTER)
+layout(set = 0, binding = 4) uniform sampler2D scatterRadiance;
+#endif
+layout(push_constant) uniform Push {
+    HostOutputParams host;
+};
+
+layout(location = 0) out vec4 colour;
+
+void main() {
+    vec2 pixel = gl_FragCoord.xy;
+    if (host.mode.x > 0.5) {
+        pixel.y = frame.imageSize.y - pixel.y;
+    }
+    vec2 uv = pixel * frame.imageSize.zw;
+#if defined(NO_SCATTER)
+    bool transmittance = true;
+#else
+    bool transmittance = host.mode.y > 0.5;
+#endif
+    if (transmittance) {
+        float len = rayLength(cameraRay(pixel), textureLod(surfaceDistanceMap, uv, 0.0).r);
+        colour = vec4(exp(-frame.sigmaT.rgb * len), 1.0);
+    }
+#if !defined(NO_SCATTER)
+    else {
+        colour = vec4(textureLod(scatterRadiance, uv, 0.0).rgb, 0.0);
+    }
+#endif
+}
