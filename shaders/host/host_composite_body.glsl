@@ -1,24 +1,12 @@
 // The composite into the host's colour target by fixed-function blending, in two draws:
 // colour *= transmittance (blend ZERO, SRC_COLOR), then colour += in-scattering (ONE, ONE).
 // NO_SCATTER (sigma_s = 0): the first draw only.
-#include "common/frame.glsl"
-#include "host/host_params.glsl"
-
-layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
-#if !defined(NO_SCATTER)
-layout(set = 0, binding = 4) uniform sampler2D scatterRadiance;
-#endif
-layout(push_constant) uniform Push {
-    HostOutputParams host;
-};
+#include "host/host_output_inputs.glsl"
 
 layout(location = 0) out vec4 colour;
 
 void main() {
-    vec2 pixel = gl_FragCoord.xy;
-    if (host.mode.x > 0.5) {
-        pixel.y = frame.imageSize.y - pixel.y;
-    }
+    vec2 pixel = hostPixel();
     vec2 uv = pixel * frame.imageSize.zw;
 #if defined(NO_SCATTER)
     bool transmittance = true;

@@ -1,26 +1,13 @@
 // The host's two output images: in-scattered radiance and transmittance exp(-sigma_t d), in
 // the host's row order and formats. NO_SCATTER: a medium that only absorbs (sigma_s = 0): no
 // scattering pass ran, the scatter image is black.
-#include "common/frame.glsl"
-#include "host/host_params.glsl"
-
-layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
-#if !defined(NO_SCATTER)
-layout(set = 0, binding = 4) uniform sampler2D scatterRadiance;
-#endif
-layout(push_constant) uniform Push {
-    HostOutputParams host;
-};
+#include "host/host_output_inputs.glsl"
 
 layout(location = 0) out vec4 scatterOut;
 layout(location = 1) out vec4 transmittanceOut;
 
 void main() {
-    // The host's pixel (x, y) is volshadow's (x, H - 1 - y) when its rows run bottom to top.
-    vec2 pixel = gl_FragCoord.xy;
-    if (host.mode.x > 0.5) {
-        pixel.y = frame.imageSize.y - pixel.y;
-    }
+    vec2 pixel = hostPixel();
     vec2 uv = pixel * frame.imageSize.zw;
     float len = rayLength(cameraRay(pixel), textureLod(surfaceDistanceMap, uv, 0.0).r);
 #if defined(NO_SCATTER)
