@@ -22,6 +22,8 @@ file(GLOB support_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support
 add_library(volshadow_test_support STATIC ${support_sources})
 target_include_directories(volshadow_test_support PUBLIC "${test_support_dir}")
 target_link_libraries(volshadow_test_support PUBLIC volshadow_engine GTest::gtest PRIVATE volshadow_warnings)
+target_compile_definitions(volshadow_test_support PRIVATE
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # CPU-only tests: no Vulkan device is created.
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")

@@ -14,7 +14,6 @@
 // Each bound is boundFromMeasured (support/measured_bound.hpp) of those values.
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -22,26 +21,12 @@
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "render/renderer.hpp"
-#include "scene/gltf_loader.hpp"
 #include "support/measured_bound.hpp"
+#include "support/shipped_scenes.hpp"
 #include "support/test_scenes.hpp"
 
 namespace vs::test {
 namespace {
-
-scene::Scene shipped(const std::string& name) {
-    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
-                            name);
-}
-
-// As tests/unit/effect_detection_test.cpp: occluderScene seen from above the occluder's
-// plane along -x, past the light (in view for point and spot lights: epipole on screen).
-scene::Scene overOccluder(scene::LightType type) {
-    scene::Scene s = occluderScene(type);
-    s.camera.position = {2.5, 0.3, 2.0};
-    aimCamera(s.camera, {-1.0, 0.0, 0.0});
-    return s;
-}
 
 struct Frame {
     FloatImage image;
@@ -102,7 +87,7 @@ void PrintTo(const UnshadowedCase& c, std::ostream* os) {
 class UnshadowedMinmax : public GpuTest, public ::testing::WithParamInterface<UnshadowedCase> {};
 
 TEST_P(UnshadowedMinmax, OnePassGivesTheWalksImage) {
-    const scene::Scene scene = overOccluder(GetParam().light);
+    const scene::Scene scene = overOccluderScene(GetParam().light);
     render::Renderer renderer(context(), scene);
     const Frame culled = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, true);
     const Frame full = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, false);
@@ -143,7 +128,7 @@ TEST_F(EffectCulling, WithoutGeometryMinmaxIsOnePass) {
 }
 
 TEST_F(EffectCulling, UnshadowedRayMarchDrawsNoShadowMap) {
-    const scene::Scene scene = overOccluder(scene::LightType::Spot);
+    const scene::Scene scene = overOccluderScene(scene::LightType::Spot);
     render::Renderer renderer(context(), scene);
     const Frame culled =
         renderFrame(renderer, render::Method::Raymarch, render::Aov::Scatter, true);

@@ -26,8 +26,8 @@
 #include "passes/gpu_scene.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "render/renderer.hpp"
-#include "scene/gltf_loader.hpp"
 #include "scene/light_projection.hpp"
+#include "support/shipped_scenes.hpp"
 #include "vk/device_requirements.hpp"
 #include "vk/pipeline_library.hpp"
 #include "volshadow/volshadow.hpp"
@@ -527,10 +527,6 @@ volshadow::Settings minmaxSettings() {
     volshadow::Settings s = raymarchSettings();
     s.method = volshadow::Method::Minmax;
     return s;
-}
-
-scene::Scene shipped(const char* name) {
-    return scene::loadScene(std::string(VOLSHADOW_TEST_DIR) + "/../scenes/" + name);
 }
 
 class HostApi : public GpuTest {};

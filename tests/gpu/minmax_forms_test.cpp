@@ -38,10 +38,10 @@
 #include "minmax/minmax_emulator.hpp"
 #include "passes/minmax/tree_atlas.hpp"
 #include "render/renderer.hpp"
-#include "scene/gltf_loader.hpp"
 #include "scene/light_projection.hpp"
 #include "support/measured_bound.hpp"
 #include "support/pass_forms.hpp"
+#include "support/shipped_scenes.hpp"
 
 namespace vs::test {
 namespace {
@@ -53,11 +53,6 @@ using passes::MinmaxPass;
 constexpr double kMaxOfLargest = 1e-5;  // forms: max |a - b| over the largest |value|
 // CPU twin, S: the fraction of texels more than 1e-3 rad from the CPU's (header comment).
 constexpr double kSOffFraction = 1e-4;
-
-scene::Scene shipped(const std::string& name) {
-    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
-                            name);
-}
 
 struct Case {
     const char* scene;

@@ -11,16 +11,11 @@
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "render/renderer.hpp"
-#include "scene/gltf_loader.hpp"
 #include "support/measured_bound.hpp"
+#include "support/shipped_scenes.hpp"
 
 namespace vs::test {
 namespace {
-
-scene::Scene shipped(const std::string& name) {
-    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
-                            name);
-}
 
 render::RenderSettings scatterSettings(render::Method method, uint32_t w = 128, uint32_t h = 96) {
     render::RenderSettings s;

@@ -3,21 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.hpp"
-#include "scene/gltf_loader.hpp"
 #include "scene/scene_validation.hpp"
+#include "support/shipped_scenes.hpp"
 #include "support/test_scenes.hpp"
 
 namespace vs::test::stability {
-
-scene::Scene shipped(const std::string& name) {
-    return scene::loadScene(std::filesystem::path(VOLSHADOW_TEST_DIR).parent_path() / "scenes" /
-                            name);
-}
 
 glm::dvec3 towardsLight(const scene::Scene& scene) {
     if (scene.light.type == scene::LightType::Directional) {

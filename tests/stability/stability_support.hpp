@@ -11,11 +11,11 @@
 #include "image/float_image.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
+#include "support/shipped_scenes.hpp"
 
 namespace vs::test::stability {
 
-/// A shipped scene, scenes/<name>.
-scene::Scene shipped(const std::string& name);
+// A shipped scene: vs::test::shipped (support/shipped_scenes.hpp).
 
 /// The unit direction from the eye towards the light: l of algorithm.md section 2 (for a
 /// directional light, against the direction it travels).

@@ -52,6 +52,13 @@ scene::Scene facingScene(scene::LightType type) {
     return s;
 }
 
+scene::Scene overOccluderScene(scene::LightType type) {
+    scene::Scene s = occluderScene(type);
+    s.camera.position = {2.5, 0.3, 2.0};
+    aimCamera(s.camera, {-1.0, 0.0, 0.0});
+    return s;
+}
+
 scene::Scene grateScene(scene::LightType type, GrateView view) {
     scene::Scene s = occluderScene(type);
     s.source = "grateScene";

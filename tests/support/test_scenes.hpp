@@ -15,6 +15,11 @@ scene::Scene occluderScene(scene::LightType type, double side = 1.0);
 /// screen, light shafts around the occluder's shadow.
 scene::Scene facingScene(scene::LightType type);
 
+/// occluderScene seen from above the occluder's plane along -x, past the light (in view for
+/// point and spot lights: epipole on screen): the occluder and its shadow lie below every
+/// point the camera sees, so nothing casts a shadow into the view (effect_detection.hpp).
+scene::Scene overOccluderScene(scene::LightType type);
+
 /// Where grateScene's camera looks from.
 enum class GrateView {
     Across,  ///< across the shafts: epipole off screen

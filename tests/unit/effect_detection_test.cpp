@@ -18,15 +18,6 @@ bool shadows(const scene::Scene& scene) {
     return effect::detectEffects(scene, effect::CasterBoxes(scene), kAspect).shadows;
 }
 
-// occluderScene seen from above the occluder's plane along -x, past the light: the occluder
-// and its shadow lie below every point the camera sees.
-scene::Scene overOccluder(scene::LightType type) {
-    scene::Scene s = occluderScene(type);
-    s.camera.position = {2.5, 0.3, 2.0};
-    aimCamera(s.camera, {-1.0, 0.0, 0.0});
-    return s;
-}
-
 void moveGeometry(scene::Scene& s, glm::vec3 offset) {
     for (scene::Vertex& v : s.vertices) {
         v.position += offset;
@@ -45,7 +36,7 @@ TEST(EffectDetection, AnOccluderWhoseShadowIsInViewCastsShadows) {
 TEST(EffectDetection, AnOccluderBelowTheViewCastsNone) {
     for (scene::LightType type :
          {scene::LightType::Point, scene::LightType::Spot, scene::LightType::Directional}) {
-        EXPECT_FALSE(shadows(overOccluder(type))) << toString(type);
+        EXPECT_FALSE(shadows(overOccluderScene(type))) << toString(type);
     }
 }
 
@@ -54,7 +45,7 @@ TEST(EffectDetection, AnOccluderRaisedIntoTheViewCastsShadows) {
     // camera sees.
     for (scene::LightType type :
          {scene::LightType::Point, scene::LightType::Spot, scene::LightType::Directional}) {
-        scene::Scene s = overOccluder(type);
+        scene::Scene s = overOccluderScene(type);
         moveGeometry(s, {0.0f, 0.0f, 2.5f});
         EXPECT_TRUE(shadows(s)) << toString(type);
     }
@@ -74,14 +65,14 @@ TEST(EffectDetection, AnOccluderOutsideTheSpotConeCastsNone) {
 }
 
 TEST(EffectDetection, ALightAlongThePlaneOfTheOccluderReachesTheViewPastIt) {
-    scene::Scene s = overOccluder(scene::LightType::Directional);
+    scene::Scene s = overOccluderScene(scene::LightType::Directional);
     s.light.direction = {-1.0, 0.0, 0.0};  // from behind the camera, past the occluder
     EXPECT_TRUE(shadows(s));
 }
 
 TEST(EffectDetection, AProjectorTextureKeepsTheShadowedPasses) {
     // The unshadowed passes have no texture lookup.
-    scene::Scene s = overOccluder(scene::LightType::Spot);
+    scene::Scene s = overOccluderScene(scene::LightType::Spot);
     s.textures.push_back({"projector", 1, 1, {1.0f, 1.0f, 1.0f, 1.0f}});
     s.light.texture = 0;
     EXPECT_TRUE(shadows(s));

@@ -10,13 +10,12 @@ for both graphs, and their ratio. All rows come from one run on one device.
 Usage: effect_culling.py VOLSHADOW SCENES_DIR [--size WxH] [--repeat N] [--rounds N]
 """
 
-import argparse
 import statistics
 import sys
 import tempfile
 from pathlib import Path
 
-from timed_render import timed_render
+from timed_render import parse_arguments, timed_render
 
 # (rule, scene, extra flags): each rule on a shipped scene that has the effect missing.
 CASES = [
@@ -36,13 +35,7 @@ def render(volshadow, scene, flags, size, repeat, out_dir):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("volshadow")
-    parser.add_argument("scenes", type=Path)
-    parser.add_argument("--size", default="512x384")
-    parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("--rounds", type=int, default=3)
-    args = parser.parse_args()
+    args = parse_arguments(__doc__.splitlines()[0], size="512x384", repeat=5)
 
     print(f"| rule | passes culled / full | GPU ms culled / full | CPU setup ms culled / full "
           f"| GPU saving |")

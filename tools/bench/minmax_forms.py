@@ -11,12 +11,11 @@ device, so the forms are compared side by side.
 Usage: minmax_forms.py VOLSHADOW SCENES_DIR [--size WxH] [--repeat N] [--rounds N]
 """
 
-import argparse
 import statistics
 import tempfile
 from pathlib import Path
 
-from timed_render import timed_render
+from timed_render import parse_arguments, timed_render
 
 SCENES = ["colonnade.gltf", "window_room.gltf", "projector.gltf", "canopy.gltf",
           "unshadowed.gltf"]
@@ -49,13 +48,7 @@ def render(volshadow, scene, form, size, repeat, out_dir):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("volshadow")
-    parser.add_argument("scenes", type=Path)
-    parser.add_argument("--size", default="512x512")
-    parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--rounds", type=int, default=3)
-    args = parser.parse_args()
+    args = parse_arguments(__doc__.splitlines()[0], size="512x512", repeat=3)
 
     print("| scene | pass | fragment ms | compute ms | compute / fragment |")
     print("| --- | --- | --- | --- | --- |")
