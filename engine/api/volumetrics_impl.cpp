@@ -1,6 +1,7 @@
 #include "api/volumetrics_impl.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <optional>
 
@@ -77,6 +78,25 @@ std::optional<scene::Medium> sceneMedium(const std::optional<volshadow::MediumIn
         failField("medium.g", m.g, "{}", *p);
     }
     return m;
+}
+
+scene::Bounds sceneBounds(const std::optional<volshadow::BoundsInput>& in) {
+    if (!in) {
+        return {};
+    }
+    const glm::dvec3 lo(in->min[0], in->min[1], in->min[2]);
+    const glm::dvec3 hi(in->max[0], in->max[1], in->max[2]);
+    for (int a = 0; a < 3; ++a) {
+        if (!std::isfinite(lo[a]) || !std::isfinite(hi[a])) {
+            failField("sceneBounds", scene::formatVec3(std::isfinite(lo[a]) ? hi : lo),
+                      "is not finite");
+        }
+        if (lo[a] > hi[a]) {
+            failField("sceneBounds.max", scene::formatVec3(hi), "is below min {} in component {}",
+                      scene::formatVec3(lo), a);
+        }
+    }
+    return {.min = lo, .max = hi, .empty = false};
 }
 
 void checkSettings(const volshadow::Settings& s) {
@@ -173,6 +193,7 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
     const HostView view = hostView(inputs.camera, inputs.depth);
     const HostLight light = hostLight(inputs.light, inputs.shadowMap, inputs.camera.zFar);
     const std::optional<scene::Medium> medium = sceneMedium(inputs.medium);
+    const scene::Bounds bounds = sceneBounds(inputs.sceneBounds);
     checkSettings(inputs.settings);
     checkOutput(inputs.output);
     if (inputs.shadowMap.present &&
@@ -193,6 +214,7 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
     slot.volume.camera = view.camera;
     slot.volume.light = light.light;
     slot.volume.medium = medium;
+    slot.volume.bounds = bounds;
 
     const passes::FrameUniforms uniforms =
         passes::makeFrameUniforms(slot.volume, light.projection, width, height, light.shadowSize,

@@ -30,14 +30,15 @@ glm::vec3 directionalRun(const glm::vec3& scale, const glm::vec3& sigmaT, float 
     return out;
 }
 
-DirectionalRay directionalRay(const scene::Scene& scene, float columnWidth, float sinBeta,
-                              float cosBeta) {
+DirectionalRay directionalRay(const scene::Scene& scene, const ColumnMapping<float>& columns,
+                              float sinBeta, float cosBeta) {
     const scene::Medium medium = scene.medium.value_or(scene::Medium{});
     DirectionalRay ray;
     ray.scale = glm::vec3(medium.sigmaS * scene.light.intensity) *
                 henyeyGreensteinFloat(float(medium.g), cosBeta);
     ray.sigmaT = glm::vec3(medium.sigmaT());
-    ray.toDistance = columnWidth / sinBeta;
+    ray.columns = columns;
+    ray.sinBeta = sinBeta;
     return ray;
 }
 

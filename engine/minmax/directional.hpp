@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "minmax/epipolar_setup.hpp"
 #include "scene/scene.hpp"
 
 namespace vs::minmax {
@@ -23,19 +24,21 @@ float henyeyGreensteinFloat(float g, float cosTheta);
 glm::vec3 directionalRun(const glm::vec3& scale, const glm::vec3& sigmaT, float sa, float sb);
 
 /// What every lit run of one camera ray shares: the scale sigma_s rho(beta) E (cos(theta) =
-/// v . l = cos(beta)), sigma_t, and the factor from a column coordinate to the distance s.
+/// v . l = cos(beta)), sigma_t, and the way from a column coordinate to the distance s:
+/// s = columns.end(x) / sin(beta), as the shaders' addRun.
 struct DirectionalRay {
     glm::vec3 scale{0.0f};
     glm::vec3 sigmaT{0.0f};
-    float toDistance = 0.0f;  ///< columnWidth / sin(beta)
+    ColumnMapping<float> columns;
+    float sinBeta = 1.0f;
 
     /// The run [a, b] in column coordinates.
     glm::vec3 run(float a, float b) const {
-        return directionalRun(scale, sigmaT, a * toDistance, b * toDistance);
+        return directionalRun(scale, sigmaT, columns.end(a) / sinBeta, columns.end(b) / sinBeta);
     }
 };
 
-DirectionalRay directionalRay(const scene::Scene& scene, float columnWidth, float sinBeta,
-                              float cosBeta);
+DirectionalRay directionalRay(const scene::Scene& scene, const ColumnMapping<float>& columns,
+                              float sinBeta, float cosBeta);
 
 }  // namespace vs::minmax

@@ -122,6 +122,66 @@ void visitScreenSamples(uint32_t width, uint32_t height, uint32_t stride, Visit&
     }
 }
 
+// The largest end coordinate (gamma, or h) of a light ray that meets the box, or infinity
+// when that is not known to be below pi. Every occluder lies in the box, so a light ray past
+// it meets none: every column beyond is lit along its whole length. Point and spot lights:
+// the angle at the light between the eye and a point p; for an angle below pi / 2 the points
+// within it form a convex cone, which holds the box when it holds the box's corners, so the
+// largest corner angle is the bound (the light inside the box, or a corner at pi / 2 or more:
+// none). Directional: h is the distance from the line through the eye along l, a convex
+// function, so the largest corner distance is the bound.
+double lightRaysMeetingTheBounds(const EpipolarSetup& s, const scene::Bounds& bounds) {
+    const double none = std::numeric_limits<double>::infinity();
+    if (bounds.empty) {
+        return none;
+    }
+    const auto inside = [&](const glm::dvec3& p) {
+        return glm::all(glm::greaterThanEqual(p, bounds.min)) &&
+               glm::all(glm::lessThanEqual(p, bounds.max));
+    };
+    if (!s.directional && (inside(s.lightPosition) || s.eye == s.lightPosition)) {
+        return none;
+    }
+    double largest = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p((corner & 1) != 0 ? bounds.max.x : bounds.min.x,
+                           (corner & 2) != 0 ? bounds.max.y : bounds.min.y,
+                           (corner & 4) != 0 ? bounds.max.z : bounds.min.z);
+        largest = std::max(
+            largest, s.directional ? glm::length(glm::cross(p - s.eye, s.l))
+                                   : angleBetween(s.eye - s.lightPosition, p - s.lightPosition));
+    }
+    return !s.directional && largest >= 0.5 * kPiD ? none : largest;
+}
+
+// The knee of the columns. Past boundsEndMax no light ray meets an occluder, so the columns
+// there are lit from end to end and hold no shadow edge to resolve: only the smooth kernel's
+// sums, exact at every column edge. They are `ratio` times wider, and the columns before get
+// the rest: a room whose window shows the fog around the light outside (window_room:
+// boundsEndMax 0.84 of a 3.1 rad range) gets most columns on the light rays into the room.
+// The knee sits on a column edge, so every column is linear in gamma (or h) and P between two
+// edges stays one linear blend.
+void placeColumns(EpipolarSetup& s, double ratio) {
+    const double inner = s.boundsEndMax;
+    const double outer = s.columnMax - inner;
+    const double columns = static_cast<double>(s.columns);
+    const double equal = s.columnMax / columns;
+    s.columnMap = {
+        .width = equal, .kneeColumn = columns, .kneeEnd = s.columnMax, .outerWidth = equal};
+    if (ratio <= 1.0 || !(outer > 1e-3 * s.columnMax) || !(inner > 1e-3 * s.columnMax) ||
+        s.columns < 2) {
+        return;
+    }
+    // Widths w (inside) and ratio w (outside) that fill the columns, then the knee rounded
+    // to an edge and both widths made exact for it.
+    const double width = (inner + outer / ratio) / columns;
+    const double knee = std::clamp(std::round(inner / width), 1.0, columns - 1.0);
+    s.columnMap = {.width = inner / knee,
+                   .kneeColumn = knee,
+                   .kneeEnd = inner,
+                   .outerWidth = outer / (columns - knee)};
+}
+
 }  // namespace
 
 double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
@@ -138,7 +198,7 @@ EpipolarFrame<double> EpipolarSetup::frame() const {
     f.alphaSpan = alphaSpan;
     f.slices = slices;
     f.columns = columns;
-    f.columnWidth = columnWidth;
+    f.columnMap = columnMap;
     f.fullCircle = fullCircle;
     f.directional = directional;
     return f;
@@ -154,7 +214,7 @@ EpipolarFrame<float> EpipolarSetup::frameFloat() const {
     f.alphaSpan = static_cast<float>(alphaSpan);
     f.slices = static_cast<float>(slices);
     f.columns = static_cast<float>(columns);
-    f.columnWidth = static_cast<float>(columnWidth);
+    f.columnMap = columnMap.as<float>();
     f.fullCircle = fullCircle;
     f.directional = directional;
     return f;
@@ -235,34 +295,41 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
     // 4. The column range: the largest end coordinate of any pixel, at the far plane. Sampled
     // on the boundary and an interior grid, refined at pixel resolution around the best
     // sample, then bounded by the analytic limit (pi - betaMin for gamma, the corner ray's
-    // far-plane length for h) with 0.1% of headroom.
-    const auto endAt = [&](uint32_t x, uint32_t y) {
-        const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
-        const double d = reference::farPlaneDistance(camera, v);
+    // far-plane length for h) with 0.1% of headroom. The same for the rays cut where they
+    // leave the scene's bounds: the knee of the columns (below).
+    const auto endAfter = [&](const glm::dvec3& v, double d) {
         const double sinBeta = glm::length(glm::cross(v, s.l));
         if (s.directional) {
             return d * sinBeta;
         }
         return std::atan2(d * sinBeta, s.lightDistance - d * glm::dot(v, s.l));
     };
+    const auto farEnd = [&](uint32_t x, uint32_t y) {
+        const glm::dvec3 v = reference::cameraRayDirection(camera, width, height, x, y);
+        return endAfter(v, reference::farPlaneDistance(camera, v));
+    };
     const uint32_t stride = std::max(1u, std::max(width, height) / 64);
-    double best = 0.0;
-    uint32_t bestX = 0, bestY = 0;
-    visitScreenSamples(width, height, stride, [&](uint32_t x, uint32_t y) {
-        const double e = endAt(x, y);
-        if (e > best) {
-            best = e;
-            bestX = x;
-            bestY = y;
+    const auto largest = [&](auto&& endAt) {
+        double best = 0.0;
+        uint32_t bestX = 0, bestY = 0;
+        visitScreenSamples(width, height, stride, [&](uint32_t x, uint32_t y) {
+            const double e = endAt(x, y);
+            if (e > best) {
+                best = e;
+                bestX = x;
+                bestY = y;
+            }
+        });
+        for (uint32_t y = bestY > stride ? bestY - stride : 0;
+             y <= std::min(height - 1, bestY + stride); ++y) {
+            for (uint32_t x = bestX > stride ? bestX - stride : 0;
+                 x <= std::min(width - 1, bestX + stride); ++x) {
+                best = std::max(best, endAt(x, y));
+            }
         }
-    });
-    for (uint32_t y = bestY > stride ? bestY - stride : 0;
-         y <= std::min(height - 1, bestY + stride); ++y) {
-        for (uint32_t x = bestX > stride ? bestX - stride : 0;
-             x <= std::min(width - 1, bestX + stride); ++x) {
-            best = std::max(best, endAt(x, y));
-        }
-    }
+        return best;
+    };
+    const double best = largest(farEnd);
     s.farDistanceMax = reference::farPlaneDistance(camera, rayAtNdc(basis, basis.ndcX, basis.ndcY));
     double bound = 0.0;
     if (s.directional) {
@@ -284,7 +351,8 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
     }
     s.columnMax =
         std::max(std::min(best * 1.001, bound), 1e-9 * (s.directional ? camera.zfar : 1.0));
-    s.columnWidth = s.columnMax / static_cast<double>(s.columns);
+    s.boundsEndMax = std::min(lightRaysMeetingTheBounds(s, scene.bounds) * 1.001, s.columnMax);
+    placeColumns(s, settings.outerColumnRatio);
     return s;
 }
 
@@ -294,7 +362,7 @@ double rowAlpha(const EpipolarSetup& setup, uint32_t row) {
 }
 
 double columnCentre(const EpipolarSetup& setup, uint32_t column) {
-    return (static_cast<double>(column) + 0.5) * setup.columnWidth;
+    return setup.columnMap.end(static_cast<double>(column) + 0.5);
 }
 
 glm::dvec3 sliceDirection(const EpipolarSetup& setup, double alpha) {

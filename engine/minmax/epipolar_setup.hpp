@@ -27,6 +27,32 @@ inline constexpr double kMinLightDistanceFraction = 1e-6;
 /// Radians past a spot light's outer cone that its columns still cover (float rounding).
 inline constexpr double kSpotGammaMargin = 1e-3;
 
+/// Where the columns lie (engine/minmax/README.md, "Columns"): [0, kneeColumn) are `width`
+/// wide and end at kneeEnd = kneeColumn * width; the rest are outerWidth wide (no knee:
+/// kneeColumn = columns, outerWidth = width). The shaders' columnEnd and columnCoordinate
+/// (minmax/minmax.glsl) are the two functions below.
+template <typename Real>
+struct ColumnMapping {
+    Real width = 1;
+    Real kneeColumn = 1;
+    Real kneeEnd = 1;
+    Real outerWidth = 1;
+
+    /// The end coordinate (gamma or h) at continuous column coordinate x.
+    Real end(Real x) const {
+        return x < kneeColumn ? x * width : kneeEnd + (x - kneeColumn) * outerWidth;
+    }
+    /// The column coordinate of end coordinate e, end's inverse (not clamped).
+    Real coordinate(Real e) const {
+        return e < kneeEnd ? e / width : kneeColumn + (e - kneeEnd) / outerWidth;
+    }
+    template <typename Other>
+    ColumnMapping<Other> as() const {
+        return {Other(width), Other(kneeColumn), Other(kneeEnd), Other(outerWidth)};
+    }
+    bool operator==(const ColumnMapping&) const = default;
+};
+
 /// What a pixel's computations need of the frame; the GPU's uniforms are EpipolarFrame<float>.
 template <typename Real>
 struct EpipolarFrame {
@@ -38,7 +64,7 @@ struct EpipolarFrame {
     Real alphaSpan = Real(kTwoPi);
     Real slices = 1;  ///< as a number: the shaders compute indices in float
     Real columns = 1;
-    Real columnWidth = 1;    ///< gamma (or h) per column: columnMax / columns
+    ColumnMapping<Real> columnMap;
     bool fullCircle = true;  ///< every alpha occurs: rows wrap around
     bool directional = false;
 };
@@ -58,12 +84,20 @@ struct EpipolarSetup {
     bool antiEpipoleOnScreen = false;      ///< -l inside it (light behind the camera)
     double betaMin = 0.0, betaMax = kPiD;  ///< beta over the cone of pixel-centre rays
     /// gamma_max (point/spot) or h_max (directional): the largest end coordinate any pixel
-    /// can have (far-plane length), so columns j cover [j, j+1) * columnWidth.
+    /// can have (far-plane length): the columns cover [0, columnMax].
     double columnMax = 1.0;
+    /// The largest end coordinate of a light ray that meets the scene's bounds (every occluder
+    /// lies inside them), at most columnMax: the columns past it are lit from end to end.
+    /// columnMax without geometry, with the light inside the bounds, or when a bounds corner
+    /// is pi / 2 or more from the eye as seen from the light.
+    double boundsEndMax = 1.0;
     /// Spot lights: no light ray beyond this gamma is in the cone (psi + outer cone angle +
     /// kSpotGammaMargin), and columnMax stops there; infinite otherwise.
     double spotGammaLimit = std::numeric_limits<double>::infinity();
-    double columnWidth = 1.0;
+    /// Columns [0, kneeColumn) cover [0, kneeEnd], the other columns - kneeColumn cover
+    /// [kneeEnd, columnMax], settings.outerColumnRatio times wider (equal widths when
+    /// kneeColumn == columns).
+    ColumnMapping<double> columnMap;
     /// The longest camera ray: the far-plane distance of the corner pixels' rays.
     double farDistanceMax = 1.0;
     double epipoleAngle = 0.0;  ///< copied from the settings
@@ -77,7 +111,7 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
 
 /// Row r's alpha (its centre): alphaStart + (r + 0.5) / slices * alphaSpan.
 double rowAlpha(const EpipolarSetup& setup, uint32_t row);
-/// Column j's centre coordinate: (j + 0.5) * columnWidth (gamma or h).
+/// Column j's centre coordinate (gamma or h): columnMap.end(j + 0.5).
 double columnCentre(const EpipolarSetup& setup, uint32_t column);
 /// w(alpha) = cos(alpha) u1 + sin(alpha) u2: the slice's direction perpendicular to l.
 glm::dvec3 sliceDirection(const EpipolarSetup& setup, double alpha);

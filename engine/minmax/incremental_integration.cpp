@@ -78,7 +78,7 @@ PixelPlan planPixels(const scene::Scene& scene, uint32_t width, uint32_t height,
             const PixelCoordinates<float> p = pixelCoordinates(f, vf, float(d));
             plan.row[pixel] = static_cast<int32_t>(nearestRow(f, p.row));
             plan.ray[pixel] = SliceRay{static_cast<uint32_t>(pixel), p.beta, p.sinBeta, p.cosBeta,
-                                       p.end / f.columnWidth};
+                                       f.columnMap.coordinate(p.end)};
         }
     });
     return plan;

@@ -117,7 +117,7 @@ SliceCounts integrateSlice(const SliceFrame& frame, uint32_t row, std::span<Slic
             removeUpTo(ray.beta, [&runs](uint32_t j) { runs.remove(j); });
             const RowEnd end(ray.xEnd, mapColumns);
             const DirectionalRay closedForm =
-                directionalRay(frame.scene, f.columnWidth, ray.sinBeta, ray.cosBeta);
+                directionalRay(frame.scene, f.columnMap, ray.sinBeta, ray.cosBeta);
             // The maximal runs of traverseRow, in its order: lit full columns below c_end,
             // then the partial column, which joins a run that reaches c_end.
             glm::vec3 sum(0.0f);

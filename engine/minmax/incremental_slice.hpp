@@ -22,7 +22,7 @@ struct SliceRay {
     float beta = 0.0f;
     float sinBeta = 0.0f;
     float cosBeta = 1.0f;
-    float xEnd = 0.0f;  ///< end / columnWidth, not clamped
+    float xEnd = 0.0f;  ///< columnMap.coordinate(end), not clamped
 };
 
 /// What every slice of a frame reads.

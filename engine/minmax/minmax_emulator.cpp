@@ -51,11 +51,11 @@ glm::vec3 minmaxPixel(const scene::Scene& scene, const MinmaxFrame& frame,
     const PixelCoordinates<float> p = pixelCoordinates(f, v, d);
     const float row = nearestRow(f, p.row);
     const auto rowIndex = static_cast<uint32_t>(row);
-    const float xEnd = p.end / f.columnWidth;
+    const float xEnd = f.columnMap.coordinate(p.end);
     glm::vec3 sum(0.0f);
     TraversalResult walk;
     if (frame.setup.directional) {
-        const DirectionalRay ray = directionalRay(scene, f.columnWidth, p.sinBeta, p.cosBeta);
+        const DirectionalRay ray = directionalRay(scene, f.columnMap, p.sinBeta, p.cosBeta);
         walk =
             traverseRow(frame.tree, frame.rectified, rowIndex, p.beta, xEnd, settings.maxIterations,
                         settings.fallbackSteps, [&](float a, float b) { sum += ray.run(a, b); });

@@ -43,6 +43,9 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (!(s.epipoleAngle >= 0.0 && s.epipoleAngle < 0.5)) {
         failField("minmax.epipoleAngle", s.epipoleAngle, "not in [0, 0.5) radians");
     }
+    if (!(s.outerColumnRatio >= 1.0 && s.outerColumnRatio <= 64.0)) {
+        failField("minmax.outerColumnRatio", s.outerColumnRatio, "not in [1, 64]");
+    }
     if (!(s.minRaySpan >= 0.0 && s.minRaySpan < 1.0)) {
         failField("minmax.minRaySpan", s.minRaySpan, "not in [0, 1)");
     }

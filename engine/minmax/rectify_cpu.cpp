@@ -100,7 +100,7 @@ void rectifyRow(const EpipolarSetup& setup, const ShadowMapView& map,
     const float alpha = frame.alphaStart + (float(r) + 0.5f) / frame.slices * frame.alphaSpan;
     const glm::vec3 w = std::cos(alpha) * frame.u1 + std::sin(alpha) * frame.u2;
     for (uint32_t j = 0; j < s.size(); ++j) {
-        const float c = (float(j) + 0.5f) * frame.columnWidth;
+        const float c = frame.columnMap.end(float(j) + 0.5f);
         if (setup.directional) {
             s[j] = rectifiedAngleDirectional(map, frame, eye, w, c);
             continue;

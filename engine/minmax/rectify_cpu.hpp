@@ -6,7 +6,7 @@
 // Layouts: s is R32F, width columns, height slices, texel (j, r) = S(alpha_r, centre of column
 // j). t (textured lights only) is RGBA32F of the same size: T = spot falloff * projector colour
 // of the light ray (alpha_r, gamma_j), A = 0. Row r's alpha = alphaStart + (r + 0.5) / slices
-// * alphaSpan, column j's centre = (j + 0.5) * columnWidth.
+// * alphaSpan, column j's centre = columnMap.end(j + 0.5) (epipolar_setup.hpp).
 
 #include <cstdint>
 #include <span>

@@ -150,7 +150,7 @@ TableInputs tableInputs(const scene::Scene& scene, const EpipolarSetup& setup,
                        .betaStart = betaStart,
                        .betaEnd = betaEnd,
                        .columnMax = setup.columnMax,
-                       .columnWidth = setup.columnWidth,
+                       .columnMap = setup.columnMap,
                        .farDistanceMax = setup.farDistanceMax,
                        .columns = setup.columns,
                        .gridBeta = settings.gridBeta,
@@ -174,7 +174,7 @@ ScatteringTables makeScatteringTables(const TableInputs& in) {
     t.betaTableSize = in.betaTableSize;
     t.columns = in.columns;
     t.gammaMax = in.columnMax;
-    t.columnWidth = in.columnWidth;
+    t.columnMap = in.columnMap;
     t.betaStart = in.betaStart;
     t.betaEnd = in.betaEnd;
 
@@ -259,7 +259,7 @@ ScatteringTables makeScatteringTables(const TableInputs& in) {
         for (int c = 0; c < 3; ++c) {
             const Eigen::MatrixXd& v = channel[c]->v;
             for (uint32_t j = 0; j < edges; ++j) {
-                q[j] = integrateLinear(v, i, h, double(j) * t.columnWidth);
+                q[j] = integrateLinear(v, i, h, t.columnMap.end(double(j)));
                 t.p[texel(edges, j, i) + c] = static_cast<float>(q[j]);
             }
             for (uint32_t j = 0; j < t.columns; ++j) {
@@ -348,7 +348,7 @@ glm::vec3 lookupP(const TexturedPrefix& prefix, uint32_t term, uint32_t row, flo
 
 glm::dvec3 tableIntegral(const ScatteringTables& tables, double beta, double gamma) {
     const float bc = betaCoordinate(tables, static_cast<float>(beta));
-    const float x = static_cast<float>(gamma / tables.columnWidth);
+    const float x = static_cast<float>(tables.columnMap.coordinate(gamma));
     glm::dvec3 sum(0.0);
     for (uint32_t i = 0; i < tables.terms; ++i) {
         sum += glm::dvec3(lookupB(tables, i, bc)) * glm::dvec3(lookupP(tables, i, x));

@@ -10,7 +10,7 @@
 // Texture layouts (RGBA32F, texel (x, y) at ((y * width + x) * 4), R, G, B = channels, A = 0):
 //   b:           width betaTableSize, height terms. Texel (k, i) = B_i(beta_k),
 //                beta_k = betaStart + k (betaEnd - betaStart) / (betaTableSize - 1).
-//   p:           width columns + 1, height terms. Texel (j, i) = P_i(j * columnWidth).
+//   p:           width columns + 1, height terms. Texel (j, i) = P_i(columnMap.end(j)).
 //   gammaColumn: width columns, height terms. Texel (j, i) = P_i(j + 1) - P_i(j), the integral
 //                of Gamma_i over column j: what the GPU multiplies by T to build textured sums.
 //   TexturedPrefix::p: terms layers, each width columns + 1, height slices. Layer i, texel
@@ -39,7 +39,7 @@ struct ScatteringTables {
     uint32_t columns = 0;
     double betaStart = 0.0, betaEnd = 0.0;  ///< beta range of the grid and of the B table
     double gammaMax = 0.0;                  ///< gamma range of the grid: setup.columnMax
-    double columnWidth = 0.0;               ///< setup.columnWidth
+    ColumnMapping<double> columnMap;        ///< setup.columnMap
     /// Relative truncation residual sqrt(sum_{i > N} s_i^2 / sum_i s_i^2) per channel.
     glm::dvec3 residual{0.0};
     double maxResidual = 0.0;
@@ -71,7 +71,9 @@ struct TableInputs {
     glm::dvec3 intensity{0.0};  ///< I0 per channel
     double lightDistance = 1.0;
     double betaStart = 0.0, betaEnd = 0.0;  ///< the grid's beta range
-    double columnMax = 1.0, columnWidth = 1.0, farDistanceMax = 1.0;
+    double columnMax = 1.0;
+    ColumnMapping<double> columnMap;
+    double farDistanceMax = 1.0;
     uint32_t columns = 0;
     uint32_t gridBeta = 0, gridGamma = 0, betaTableSize = 0;  ///< as set (0: automatic grid)
     uint32_t terms = 0, automaticTermsCap = 0;
@@ -181,7 +183,7 @@ float betaCoordinate(const ScatteringTables& tables, float beta);
 glm::vec3 lookupB(const ScatteringTables& tables, uint32_t term, float coordinate);
 /// B_i(beta) of every term (the rest zero): what a pixel at beta multiplies the sums by.
 std::array<glm::vec3, kMaxTerms> lookupBTerms(const ScatteringTables& tables, float beta);
-/// P_i at a continuous column coordinate x = gamma / columnWidth in [0, columns] (edges at
+/// P_i at a continuous column coordinate x = columnMap.coordinate(gamma) in [0, columns] (edges at
 /// integers; between edges linear).
 glm::vec3 lookupP(const ScatteringTables& tables, uint32_t term, float x);
 glm::vec3 lookupP(const TexturedPrefix& prefix, uint32_t term, uint32_t row, float x);

@@ -94,6 +94,12 @@ struct Sphere {
 /// size to work with.
 Sphere boundingSphere(const Bounds& bounds);
 
+/// How far along origin + t dir (t in [0, tMax]) the ray stays in reach of the box: the largest
+/// t at which it is still inside, or 0 when it never enters (or the bounds are empty). A slab
+/// test; a zero component of dir is an infinite slope, not a NaN.
+double distanceInside(const Bounds& bounds, const glm::dvec3& origin, const glm::dvec3& dir,
+                      double tMax);
+
 struct Scene {
     std::string source;  ///< file it came from, for messages
     Camera camera;

@@ -65,8 +65,8 @@ float expm1f(float x) {
 float gRunStart;
 
 void addRun(float a, float b) {
-    float sa = a * mm.columnWidth / gSinBeta;
-    float sb = b * mm.columnWidth / gSinBeta;
+    float sa = columnEnd(a) / gSinBeta;
+    float sb = columnEnd(b) / gSinBeta;
     for (int c = 0; c < 3; ++c) {
         float st = frame.sigmaT[c];
         gSum[c] += st > 0.0 ? exp(-st * sa) * -expm1f(-st * (sb - sa)) / st : sb - sa;
@@ -142,7 +142,7 @@ float beginRay(vec3 v, float surfaceDistance, out float cosBeta) {
     gBeta = atan(gSinBeta, cosBeta);
     float alpha = atan(dot(v, mm.u2), dot(v, mm.u1));
     gRow = nearestRow(rowCoordinate(alpha));
-    return clamp(endCoordinate(gSinBeta, cosBeta, d) / mm.columnWidth, 0.0, mm.columns);
+    return clamp(columnCoordinate(endCoordinate(gSinBeta, cosBeta, d)), 0.0, mm.columns);
 }
 
 // B of this pixel's beta, per lane group, interpolated between the table's rows.

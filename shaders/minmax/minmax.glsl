@@ -45,6 +45,19 @@ float nearestRow(float rowCoord) {
     return clamp(r, 0.0, mm.slices - 1.0);
 }
 
+// The end coordinate (gamma or h) at continuous column coordinate x, and its inverse: columns
+// are mm.columnWidth wide up to the knee and mm.outerColumnWidth after it
+// (minmax::ColumnMapping, engine/minmax/epipolar_setup.hpp).
+float columnEnd(float x) {
+    return x < mm.kneeColumn ? x * mm.columnWidth
+                             : mm.kneeEnd + (x - mm.kneeColumn) * mm.outerColumnWidth;
+}
+
+float columnCoordinate(float e) {
+    return e < mm.kneeEnd ? e / mm.columnWidth
+                          : mm.kneeColumn + (e - mm.kneeEnd) / mm.outerColumnWidth;
+}
+
 // gamma_end (point, spot) or h_end (directional) of a ray of length d.
 float endCoordinate(float sinBeta, float cosBeta, float d) {
     return mm.directional > 0.5 ? d * sinBeta : atan(d * sinBeta, mm.lightDistance - d * cosBeta);

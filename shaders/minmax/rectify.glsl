@@ -32,7 +32,7 @@ float biased(float stored) {
 void texelRay(vec2 at, out vec3 w, out float g) {
     float alpha = mm.alphaStart + (at.y + 0.5) / mm.slices * mm.alphaSpan;
     w = cos(alpha) * mm.u1 + sin(alpha) * mm.u2;
-    g = (at.x + 0.5) * mm.columnWidth;
+    g = columnEnd(at.x + 0.5);
 }
 
 float rectifiedValue(vec2 at) {

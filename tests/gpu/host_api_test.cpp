@@ -383,6 +383,9 @@ HostFrame renderThroughHost(vk::Context& context, const scene::Scene& s, const C
         in.medium = volshadow::MediumInput{toArray(s.medium->sigmaS), toArray(s.medium->sigmaA),
                                            float(s.medium->g)};
     }
+    if (!s.bounds.empty) {  // as the own renderer knows them
+        in.sceneBounds = volshadow::BoundsInput{toArray(s.bounds.min), toArray(s.bounds.max)};
+    }
     in.settings = settings;
     in.output = {.mode = volshadow::OutputMode::Images,
                  .format = VK_FORMAT_R32G32B32A32_SFLOAT,
@@ -896,6 +899,12 @@ TEST_F(HostApi, BadFieldsAreRefusedByName) {
         in.light.direction = {0, 0, 0};
     });
     expectFieldError(context(), spot, "medium.g", [](In& in) { in.medium->g = 1.5f; });
+    expectFieldError(context(), spot, "sceneBounds.max", [](In& in) {
+        in.sceneBounds = volshadow::BoundsInput{{0, 0, 0}, {1, -1, 1}};
+    });
+    expectFieldError(context(), spot, "sceneBounds", [](In& in) {
+        in.sceneBounds = volshadow::BoundsInput{{0, 0, 0}, {1, std::nanf(""), 1}};
+    });
     expectFieldError(context(), spot, "shadowMap.size", [](In& in) { in.shadowMap.size = 3; });
     expectFieldError(context(), spot, "shadowMap.format", [](In& in) {
         in.shadowMap.kind = volshadow::ShadowMapKind::Distance;  // the map given is D32

@@ -97,6 +97,27 @@ TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
     EXPECT_GT(c256, c1024);
 }
 
+// Columns past the knee outerColumnRatio times wider (engine/minmax/README.md, "Columns") put
+// the columns on the light rays that meet the scene: window_room's room is within 0.84 rad of
+// a 3.1 rad range. Same column count, lower error.
+TEST_F(Minmax, WiderColumnsPastTheKneeLowerAPointLightsError) {
+    const scene::Scene scene = shipped("window_room.gltf");
+    render::Renderer renderer(context(), scene);
+    const FloatImage reference =
+        renderer.render(scatterSettings(render::Method::Reference, 96, 72)).image;
+    auto error = [&](double ratio) {
+        render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
+        s.minmax.outerColumnRatio = ratio;
+        const FloatImage image = renderer.render(s).image;
+        EXPECT_EQ(countNonFinite(image), 0u);
+        return errorOf(image, reference);
+    };
+    const double equal = error(1.0), wider = error(8.0);
+    std::cout << "equal columns " << equal << ", wider past the knee " << wider << " (gain "
+              << wider / equal << ")\n";
+    EXPECT_LT(wider / equal, boundFromMeasured(0.68));
+}
+
 // A medium whose sigma_t differs per channel needs one SVD per channel: the tables keep three
 // kernels (gpu_tables.hpp), on the plain tables of a point light and on a spot light's per-row
 // sums; no shipped scene has such a medium.

@@ -12,6 +12,7 @@
 #include "minmax/epipolar_setup.hpp"
 #include "minmax/minmax_settings.hpp"
 #include "reference/camera_rays.hpp"
+#include "support/shipped_scenes.hpp"
 #include "support/test_scenes.hpp"
 
 namespace {
@@ -65,6 +66,11 @@ TEST(MinmaxSettings, ValidationNamesTheField) {
     s = {};
     s.fallbackSteps = 0;
     expectField(s, "minmax.fallbackSteps");
+    s = {};
+    s.outerColumnRatio = 0.5;
+    expectField(s, "minmax.outerColumnRatio");
+    s.outerColumnRatio = 65.0;
+    expectField(s, "minmax.outerColumnRatio");
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.5), 64u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(-0.7), 128u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.9), 256u);
@@ -249,3 +255,86 @@ TEST(MinmaxSetup, EyeAtTheLightStaysFinite) {
 }
 
 }  // namespace
+
+// window_room: the light outside sees the closed room within 0.84 rad of the eye, but the
+// rays through its window run on into the fog around the light, 3.1 rad of gamma in all. No
+// light ray past the knee meets the room, so those columns are lit end to end and are made
+// outerColumnRatio times wider; the room's light rays get most columns. The mapping is
+// continuous, invertible, and ends where the range does.
+TEST(MinmaxSetup, ColumnsPastTheScenesBoundsAreWider) {
+    const vs::scene::Scene scene = vs::test::shipped("window_room.gltf");
+    const uint32_t w = 128, h = 96;
+    MinmaxSettings settings;
+    settings.columns = 1024;
+    const EpipolarSetup equal = [&] {
+        MinmaxSettings s = settings;
+        s.outerColumnRatio = 1.0;
+        return vs::minmax::makeEpipolarSetup(scene, w, h, s);
+    }();
+    EXPECT_EQ(equal.columnMap.kneeColumn, 1024.0);
+    EXPECT_DOUBLE_EQ(equal.columnMap.width, equal.columnMax / 1024.0);
+    EXPECT_DOUBLE_EQ(equal.columnMap.outerWidth, equal.columnMap.width);
+
+    const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, w, h, settings);
+    EXPECT_DOUBLE_EQ(setup.columnMax, equal.columnMax);    // the same range, split
+    EXPECT_LT(setup.boundsEndMax, 0.3 * setup.columnMax);  // measured 0.84 of 3.14 rad
+    // Past the knee no light ray of any slice meets the bounds; just before it one does.
+    bool metBeforeTheKnee = false;
+    for (int k = 0; k < 720; ++k) {
+        const double alpha = kTwoPi * k / 720.0;
+        for (double gamma :
+             {setup.boundsEndMax, 0.5 * (setup.boundsEndMax + setup.columnMax), setup.columnMax}) {
+            const glm::dvec3 dir = vs::minmax::lightRayDirection(setup, alpha, gamma);
+            EXPECT_EQ(vs::scene::distanceInside(scene.bounds, setup.lightPosition, dir, 1e3), 0.0)
+                << alpha << " " << gamma;
+        }
+        const glm::dvec3 before =
+            vs::minmax::lightRayDirection(setup, alpha, 0.99 * setup.boundsEndMax);
+        metBeforeTheKnee |=
+            vs::scene::distanceInside(scene.bounds, setup.lightPosition, before, 1e3) > 0.0;
+    }
+    EXPECT_TRUE(metBeforeTheKnee) << "the knee is not tight";
+
+    const vs::minmax::ColumnMapping<double>& m = setup.columnMap;
+    EXPECT_EQ(m.kneeColumn, std::round(m.kneeColumn));  // on a column edge
+    EXPECT_DOUBLE_EQ(m.kneeEnd, setup.boundsEndMax);
+    EXPECT_DOUBLE_EQ(m.end(m.kneeColumn), m.kneeEnd);
+    EXPECT_NEAR(m.end(1024.0), setup.columnMax, 1e-12 * setup.columnMax);
+    // The knee rounded to an edge moves the ratio by at most a column's share.
+    EXPECT_NEAR(m.outerWidth / m.width, settings.outerColumnRatio,
+                settings.outerColumnRatio * 2.0 / (1024.0 - m.kneeColumn));
+    // Inside the room the columns are 2.8x as fine as equal ones (3.1 / (0.84 + 2.3 / 8)).
+    EXPECT_GT(equal.columnMap.width / m.width, 2.5);
+    for (double x : {0.0, 0.25, 1.0, 17.5, m.kneeColumn - 0.5, m.kneeColumn, m.kneeColumn + 0.5,
+                     900.25, 1024.0}) {
+        EXPECT_NEAR(m.coordinate(m.end(x)), x, 1e-9) << x;
+    }
+    EXPECT_NEAR(m.end(m.kneeColumn - 1e-9), m.kneeEnd, 1e-8);  // continuous at the knee
+}
+
+// No knee where light rays meeting the bounds span the whole range: a spot light whose columns
+// already stop at its cone (colonnade), a directional light over bounds that reach 44 m from
+// the eye's light line, beyond its 35 m range (canopy), and a scene without geometry.
+TEST(MinmaxSetup, NoKneeWhereTheBoundsHoldTheWholeRange) {
+    for (const char* name : {"colonnade.gltf", "unshadowed.gltf", "canopy.gltf"}) {
+        SCOPED_TRACE(name);
+        const vs::scene::Scene scene = vs::test::shipped(name);
+        const EpipolarSetup setup = vs::minmax::makeEpipolarSetup(scene, 128, 96, MinmaxSettings{});
+        EXPECT_DOUBLE_EQ(setup.boundsEndMax, setup.columnMax);
+        EXPECT_EQ(setup.columnMap.kneeColumn, double(setup.columns));
+        EXPECT_DOUBLE_EQ(setup.columnMap.width, setup.columnMax / setup.columns);
+    }
+}
+
+// distanceInside: where a ray leaves the box, from inside, from outside, missing it, parallel
+// to a slab, and cut by tMax.
+TEST(SceneBounds, DistanceInsideIsWhereTheRayLeavesTheBox) {
+    const vs::scene::Bounds box{.min = {-1, -1, -1}, .max = {1, 2, 3}, .empty = false};
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, 0}, {0, 0, 1}, 100.0), 3.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, 1}, 100.0), 8.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, 1}, 6.0), 6.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, -1}, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {5, 0, 0}, {0, 0, 1}, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, 0}, {0, 0, 1}, 1.0), 1.0);
+    EXPECT_DOUBLE_EQ(vs::scene::distanceInside({}, {0, 0, 0}, {0, 0, 1}, 100.0), 0.0);
+}

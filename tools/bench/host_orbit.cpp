@@ -168,6 +168,9 @@ Costs orbit(vs::vk::Context& context, const vs::scene::Scene& s, volshadow::Meth
             in.medium = volshadow::MediumInput{toArray(s.medium->sigmaS), toArray(s.medium->sigmaA),
                                                float(s.medium->g)};
         }
+        if (!s.bounds.empty) {
+            in.sceneBounds = volshadow::BoundsInput{toArray(s.bounds.min), toArray(s.bounds.max)};
+        }
         in.settings.method = method;
         const uint32_t slot = frame % 2;
 

@@ -202,6 +202,10 @@ struct HostRenderer::Impl {
                 volshadow::MediumInput{toArray(state.medium->sigmaS), toArray(state.medium->sigmaA),
                                        float(state.medium->g)};
         }
+        if (!scene.bounds.empty) {
+            in.sceneBounds =
+                volshadow::BoundsInput{toArray(scene.bounds.min), toArray(scene.bounds.max)};
+        }
         in.settings = state.settings;
         in.output = {.mode = volshadow::OutputMode::Images,
                      .format = VK_FORMAT_R32G32B32A32_SFLOAT,

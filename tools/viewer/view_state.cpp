@@ -27,16 +27,9 @@ bool sameMedium(const std::optional<scene::Medium>& a, const std::optional<scene
 bool sameSettings(const ViewState& a, const ViewState& b) {
     const volshadow::Settings& s = a.settings;
     const volshadow::Settings& t = b.settings;
-    const volshadow::MinmaxSettings& m = s.minmax;
-    const volshadow::MinmaxSettings& n = t.minmax;
     return s.method == t.method && s.path == t.path && s.passForms == t.passForms &&
-           s.raymarch.steps == t.raymarch.steps && m.slices == n.slices && m.columns == n.columns &&
-           m.terms == n.terms && m.errorTarget == n.errorTarget && m.gridBeta == n.gridBeta &&
-           m.gridGamma == n.gridGamma && m.betaTableSize == n.betaTableSize &&
-           m.epipoleAngle == n.epipoleAngle && m.minRaySpan == n.minRaySpan &&
-           m.tailCells == n.tailCells && m.maxIterations == n.maxIterations &&
-           m.fallbackSteps == n.fallbackSteps && a.aov == b.aov && a.exposure == b.exposure &&
-           a.shadowSize == b.shadowSize && a.overlay == b.overlay;
+           s.raymarch == t.raymarch && s.minmax == t.minmax && a.aov == b.aov &&
+           a.exposure == b.exposure && a.shadowSize == b.shadowSize && a.overlay == b.overlay;
 }
 
 }  // namespace

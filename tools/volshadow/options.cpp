@@ -168,6 +168,12 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
                         std::string(kFromQuality))
         ->group(mm);
     command
+        .add_option(flagFor("--outer-column-ratio", "minmax.outerColumnRatio"), m.outerColumnRatio,
+                    "columns that only rays leaving the scene's bounds reach are this many times "
+                    "wider than those inside, 1..64 (1: equal columns)")
+        ->capture_default_str()
+        ->group(mm);
+    command
         .add_option(flagFor("--min-ray-span", "minmax.minRaySpan"), m.minRaySpan,
                     "pixels whose far-plane end is below this fraction of the column range are "
                     "ray-marched")

@@ -106,6 +106,15 @@ struct MediumInput {
     float g = 0.0f;        ///< Henyey-Greenstein anisotropy, |g| < 1
 };
 
+/// A world-space box that holds every surface of the host's scene. Optional: with it, min-max
+/// spends most of its columns on the rays' stretch inside the box, where the shadows are, and
+/// makes the columns past it MinmaxSettings::outerColumnRatio times wider (window_room: 0.44%
+/// -> 0.30% error at the same cost); without it every column is as wide.
+struct BoundsInput {
+    Vec3 min{0, 0, 0};
+    Vec3 max{0, 0, 0};  ///< each component >= min's
+};
+
 /// What the passes write for the host.
 enum class OutputMode {
     /// An in-scattered radiance image and a transmittance image (exp(-sigma_t d) per channel),
@@ -137,7 +146,8 @@ struct FrameInputs {
     DepthInput depth;
     LightInput light;
     ShadowMapInput shadowMap;
-    std::optional<MediumInput> medium;  ///< none: nothing scatters, transmittance is 1
+    std::optional<MediumInput> medium;       ///< none: nothing scatters, transmittance is 1
+    std::optional<BoundsInput> sceneBounds;  ///< none: equal columns (BoundsInput)
     Settings settings;
     OutputDesc output;
 };

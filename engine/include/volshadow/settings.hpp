@@ -20,7 +20,11 @@ struct MinmaxSettings {
     /// Rows of the rectified map (epipolar slices), 1..4096. A spot light reads its light
     /// factor T from the nearest row, and a projector texture needs the rows (docs/results.md).
     uint32_t slices = 1024;
-    uint32_t columns = 1024;    ///< light-angle columns, 1..4095, any width
+    uint32_t columns = 1024;  ///< light-angle columns, 1..4095, any width
+    /// Columns that only rays leaving the scene's bounds reach are this many times wider
+    /// than those inside, 1..64; 1 = equal columns over the whole range (engine/minmax/README.md,
+    /// "Columns"). The bounds hold every surface, so the columns inside get the shadows.
+    double outerColumnRatio = 8.0;
     uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
     double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)
     /// terms == 0: the most terms the caller's tables can hold (a spot light's per-row sums
@@ -42,10 +46,12 @@ struct MinmaxSettings {
     double tailCells = 1.0;
     uint32_t maxIterations = 1024;  ///< traversal steps per pixel before the fallback march
     uint32_t fallbackSteps = 64;    ///< steps of the march that finishes a bound-hit pixel
+    bool operator==(const MinmaxSettings&) const = default;
 };
 
 struct RaymarchSettings {
     uint32_t steps = 256;  ///< equal steps per camera ray, one shadow-map lookup each
+    bool operator==(const RaymarchSettings&) const = default;
 };
 
 struct Settings {

@@ -56,7 +56,10 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     u.alphaSpan = f.alphaSpan;
     u.slices = f.slices;
     u.columns = f.columns;
-    u.columnWidth = f.columnWidth;
+    u.columnWidth = f.columnMap.width;
+    u.kneeColumn = f.columnMap.kneeColumn;
+    u.kneeEnd = f.columnMap.kneeEnd;
+    u.outerColumnWidth = f.columnMap.outerWidth;
     u.fullCircle = f.fullCircle ? 1.0f : 0.0f;
     const minmax::ScatteringTables* tables = frame.tables();
     if (tables != nullptr) {

@@ -67,6 +67,8 @@ volshadow::FrameInputs frameInputs(const Scene& scene, const FrameCamera& camera
         in.medium = volshadow::MediumInput{toApi(scene.medium->sigmaS), toApi(scene.medium->sigmaA),
                                            float(scene.medium->g)};
     }
+    // Every surface lies in this box: min-max spends its columns there (volshadow::BoundsInput).
+    in.sceneBounds = volshadow::BoundsInput{toApi(scene.boundsMin), toApi(scene.boundsMax)};
     in.settings = settings;
     in.output = {.mode = volshadow::OutputMode::Images,
                  .format = kVolumetricsFormat,
