@@ -21,8 +21,14 @@ layout(set = 0, binding = 4) uniform sampler2D tree;  // S and every level (tree
 // of a product cannot change the texel).
 vec2 readNode(float size, float inverseSize, float index) {
     vec2 origin = levelOrigin(size, inverseSize);
+#if defined(COMPUTE_FORM)
+    // Compute may fetch a texel by its integer address: no normalised coordinate to build and
+    // no filter (the DX9 profile has neither texelFetch nor integer addresses).
+    return texelFetch(tree, ivec2(origin.x + index, origin.y + gRow), 0).rg;
+#else
     vec2 at = vec2(origin.x + index, origin.y + gRow) + 0.5;
     return textureLod(tree, at * mm.inverseAtlas, 0.0).rg;
+#endif
 }
 
 float readS(float column) { return readNode(1.0, 1.0, column).r; }
