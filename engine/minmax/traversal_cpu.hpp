@@ -54,6 +54,7 @@ struct RowEnd {
 struct TraversalResult {
     uint32_t iterations = 0;  ///< node reads of the walk (the partial column included)
     bool boundHit = false;    ///< the walk stopped at maxIterations and the rest was marched
+    uint32_t runs = 0;        ///< maximal lit runs found (each two edges: opened, closed)
 };
 
 /// Calls onRun(a, b) (floats, column coordinates, a < b) for each maximal lit run of the ray.
@@ -78,6 +79,7 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             }
         } else if (runStart >= 0.0f) {
             onRun(runStart, a);
+            ++result.runs;
             runStart = -1.0f;
         }
     };
@@ -137,6 +139,7 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
     }
     if (runStart >= 0.0f) {
         onRun(runStart, xEnd);
+        ++result.runs;
     }
     return result;
 }

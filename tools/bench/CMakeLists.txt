@@ -16,3 +16,10 @@ target_compile_definitions(volshadow-host-orbit PRIVATE
   VOLSHADOW_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(volshadow-host-orbit PRIVATE
   volshadow_host_stand_in CLI11::CLI11 volshadow_warnings)
+
+# volshadow-walk-stats: the min-max walk's reads, runs and SIMD cost per pixel, from the CPU
+# twin on a CPU-traced shadow map (docs/results.md, "Where the walk's time goes").
+add_executable(volshadow-walk-stats walk_stats.cpp)
+target_compile_definitions(volshadow-walk-stats PRIVATE
+  VOLSHADOW_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(volshadow-walk-stats PRIVATE volshadow_engine CLI11::CLI11 volshadow_warnings)
