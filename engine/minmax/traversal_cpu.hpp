@@ -55,6 +55,9 @@ struct TraversalResult {
     uint32_t iterations = 0;  ///< node reads of the walk (the partial column included)
     bool boundHit = false;    ///< the walk stopped at maxIterations and the rest was marched
     uint32_t runs = 0;        ///< maximal lit runs found (each two edges: opened, closed)
+    /// Reads of a node right after a read of its left sibling (same parent): a texel holding
+    /// both children of a node would have given them with that read (docs/results.md).
+    uint32_t siblingReads = 0;
 };
 
 /// Calls onRun(a, b) (floats, column coordinates, a < b) for each maximal lit run of the ray.
@@ -96,8 +99,15 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
     };
     climb();
     bool covered = false;  // a uniform node reached past c_end
+    float lastLevel = -1.0f, lastIndex = -1.0f;
     for (uint32_t it = 0; it < maxIterations && c < cEnd; ++it) {
         ++result.iterations;
+        const float index = std::floor(c / size);
+        if (level == lastLevel && index == lastIndex + 1.0f && std::fmod(index, 2.0f) == 1.0f) {
+            ++result.siblingReads;
+        }
+        lastLevel = level;
+        lastIndex = index;
         const glm::vec2 node = minmaxNode(tree, map, row, static_cast<uint32_t>(level),
                                           static_cast<uint32_t>(c / size));
         if (node.x > beta || node.y <= beta) {

@@ -160,6 +160,7 @@ TEST(MinmaxTraversal, BoundHitMarchFinishesTheRay) {
             EXPECT_TRUE(result.boundHit);
             hits += result.boundHit;
             EXPECT_EQ(exact, full);
+            EXPECT_EQ(result.runs, exact.size());  // the count volshadow-walk-stats reports
             // 64 steps of 16 columns: each transition moves by less than a step.
             const std::vector<LitRun> coarse = traverse(tree, m, row, beta, xEnd, 8, 64, &result);
             uint32_t transitions = 0;
@@ -182,7 +183,11 @@ TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostTwoReads) {
     EXPECT_EQ(traverse(tree, m, 0, 1.0f, 999.5f, 512, 64, &result),
               (std::vector<LitRun>{{0.0f, 999.5f}}));
     EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
+    EXPECT_EQ(result.runs, 1u);
+    // [512, 1024) is read right after its left sibling: a texel of both would have held it.
+    EXPECT_EQ(result.siblingReads, result.iterations - 1);
     EXPECT_TRUE(traverse(tree, m, 1, 1.0f, 999.5f, 512, 64, &result).empty());
+    EXPECT_EQ(result.runs, 0u);
     EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
     EXPECT_TRUE(traverse(tree, m, 0, 1.0f, 0.0f, 512, 64, &result).empty());
     EXPECT_EQ(result.iterations, 0u);

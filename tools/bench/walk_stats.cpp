@@ -5,7 +5,9 @@
 // the shader's walk reads its tables once per eight edges, a "round"), and what a SIMD group
 // of eight lanes pays: every lane of a group runs as many loop iterations as its longest walk,
 // so the group's cost is eight times its maximum. Groups are eight pixels in a row (a compute
-// form's 8x8 workgroup, lane by lane) and 4x2 blocks (the fragment rasteriser's). A program to
+// form's 8x8 workgroup, lane by lane) and 4x2 blocks (the fragment rasteriser's). And the reads
+// a tree texel holding both children of a node would save: reads of a node right after its left
+// sibling's. A program to
 // run by hand (docs/results.md, "Where the walk's time goes"), not a test.
 
 #include <algorithm>
@@ -43,7 +45,7 @@ struct Options {
 // Per pixel: node reads (0 for a pixel that is marched instead) and lit runs.
 struct PixelWalks {
     uint32_t width = 0, height = 0;
-    std::vector<uint32_t> reads, runs;
+    std::vector<uint32_t> reads, runs, siblingReads;
     std::vector<bool> traversed;
     size_t marched = 0;
 };
@@ -57,6 +59,7 @@ PixelWalks walkEveryPixel(const scene::Scene& scene, uint32_t width, uint32_t he
     w.height = height;
     w.reads.assign(size_t{width} * height, 0);
     w.runs.assign(w.reads.size(), 0);
+    w.siblingReads.assign(w.reads.size(), 0);
     w.traversed.assign(w.reads.size(), false);
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
@@ -73,6 +76,7 @@ PixelWalks walkEveryPixel(const scene::Scene& scene, uint32_t width, uint32_t he
             const size_t i = size_t{y} * width + x;
             w.reads[i] = walk.iterations;
             w.runs[i] = walk.runs;
+            w.siblingReads[i] = walk.siblingReads;
             w.traversed[i] = true;
         }
     }
@@ -103,7 +107,7 @@ double paidPerLane(const PixelWalks& w, uint32_t gw, uint32_t gh) {
 
 std::string row(const std::string& name, const PixelWalks& w, double traceSeconds) {
     size_t traversed = 0;
-    double reads = 0.0, edges = 0.0, rounds = 0.0;
+    double reads = 0.0, edges = 0.0, rounds = 0.0, siblings = 0.0;
     std::vector<uint32_t> sorted;
     for (size_t i = 0; i < w.reads.size(); ++i) {
         if (!w.traversed[i]) {
@@ -111,6 +115,7 @@ std::string row(const std::string& name, const PixelWalks& w, double traceSecond
         }
         ++traversed;
         reads += w.reads[i];
+        siblings += w.siblingReads[i];
         edges += 2.0 * w.runs[i];
         rounds += double(2 * w.runs[i] / 8 + 1);  // scatter.glsl: a round ends at 8 edges
         sorted.push_back(w.reads[i]);
@@ -124,11 +129,11 @@ std::string row(const std::string& name, const PixelWalks& w, double traceSecond
     };
     return fmt::format(
         "| {} | {} ({:.1f}%) | {:.1f} | {} / {} / {} | {:.1f} | {:.2f} | {:.1f} ({:.2f}x) | {:.1f} "
-        "({:.2f}x) | {:.0f} s |\n",
+        "({:.2f}x) | {:.1f} ({:.0f}%) | {:.0f} s |\n",
         name, w.marched, 100.0 * double(w.marched) / double(w.reads.size()), mean, at(0.5),
         at(0.95), sorted.empty() ? 0u : sorted.back(), edges / n, rounds / n, rowPaid,
-        mean > 0 ? rowPaid / mean : 0.0, blockPaid, mean > 0 ? blockPaid / mean : 0.0,
-        traceSeconds);
+        mean > 0 ? rowPaid / mean : 0.0, blockPaid, mean > 0 ? blockPaid / mean : 0.0, siblings / n,
+        reads > 0 ? 100.0 * siblings / reads : 0.0, traceSeconds);
 }
 
 int run(const Options& o) {
@@ -141,8 +146,9 @@ int run(const Options& o) {
         "Walk statistics at {}x{}, shadow map {} (traced on the CPU), slices {}, columns {}, "
         "terms {}, outer column ratio {}\n\n"
         "| scene | marched pixels | node reads a pixel | median / p95 / max | edges a pixel | "
-        "rounds a pixel | paid a lane, 8x1 groups | paid a lane, 4x2 groups | map trace |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        "rounds a pixel | paid a lane, 8x1 groups | paid a lane, 4x2 groups | sibling reads a "
+        "pixel | map trace |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
         width, height, o.shadowSize, o.minmax.slices, o.minmax.columns, o.minmax.terms,
         o.minmax.outerColumnRatio);
     for (const std::string& name : o.scenes) {
