@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -57,11 +58,18 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     SceneResult result;
     result.name = file.stem().string();
     result.light = scene::toString(scene.light.type);
-    // Two renderers: a Renderer keeps the min-max frame state of its last min-max frame and
-    // builds min-max passes again for a later --method raymarch frame (renderer.cpp), so the
-    // ray march (and the CPU methods) get one that never renders min-max.
+    // A renderer per min-max form and one for the rest: a Renderer keeps the min-max frame
+    // state of its last min-max frame and builds min-max passes again for a later --method
+    // raymarch frame (renderer.cpp), so the ray march (and the CPU methods) get one that never
+    // renders min-max, and each form keeps its own state across its frames.
+    if (config.forms.empty()) {
+        fail("no min-max form to measure");
+    }
     render::Renderer marcher(context, scene);
-    render::Renderer minmaxRenderer(context, scene);
+    std::vector<std::unique_ptr<render::Renderer>> minmaxRenderers;
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        minmaxRenderers.push_back(std::make_unique<render::Renderer>(context, scene));
+    }
 
     render::RenderSettings errorSettings;
     errorSettings.width = config.errorSize.width;
@@ -78,14 +86,24 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
                     result.referenceSeconds));
 
     s.method = render::Method::Minmax;
-    const render::FrameResult minmaxFrame = minmaxRenderer.render(s);
-    result.minmaxError = relativeError(minmaxFrame.image, reference);
-    result.minmaxAtErrorSize = minmaxFrame.minmax.value_or(render::MinmaxReport{});
-    log(fmt::format("{}: minmax error {:.4g}", result.name, result.minmaxError));
-    if (!std::isfinite(result.minmaxError)) {
-        fail("{}: the min-max image has NaN or infinite samples (or the reference is black)",
-             result.name);
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        FormResult form;
+        form.form = config.forms[i];
+        s.path = form.form;
+        const render::FrameResult minmaxFrame = minmaxRenderers[i]->render(s);
+        form.error = relativeError(minmaxFrame.image, reference);
+        form.atErrorSize = minmaxFrame.minmax.value_or(render::MinmaxReport{});
+        log(fmt::format("{}: minmax ({}) error {:.4g}", result.name, toString(form.form),
+                        form.error));
+        if (!std::isfinite(form.error)) {
+            fail("{}: the min-max image ({} form) has NaN or infinite samples (or the reference "
+                 "is black)",
+                 result.name, toString(form.form));
+        }
+        result.minmaxError = i == 0 ? form.error : std::min(result.minmaxError, form.error);
+        result.minmax.push_back(form);
     }
+    s.path = fg::PassForm::Fragment;
 
     s.method = render::Method::Incremental;
     s.threads = config.cpuThreads;
@@ -144,11 +162,17 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.shadowSize = config.shadowSize;
     timed.aov = render::Aov::Final;
     timed.method = render::Method::Minmax;
-    const render::FrameResult minmaxTimed = minmaxRenderer.render(timed, config.frames);
-    result.minmax = summarise(minmaxTimed.passes);
-    result.minmaxAtTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
-    log(fmt::format("{}: minmax {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
-                    timed.width, timed.height, result.minmax.scatterMs, result.minmax.frameMs));
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        FormResult& form = result.minmax[i];
+        timed.path = form.form;
+        const render::FrameResult minmaxTimed = minmaxRenderers[i]->render(timed, config.frames);
+        form.timing = summarise(minmaxTimed.passes);
+        form.atTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
+        log(fmt::format("{}: minmax ({}) {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
+                        toString(form.form), timed.width, timed.height, form.timing.scatterMs,
+                        form.timing.frameMs));
+    }
+    timed.path = fg::PassForm::Fragment;
     timed.method = render::Method::Incremental;
     timed.threads = config.cpuThreads;
     result.incremental =

@@ -41,6 +41,9 @@ struct BenchConfig {
     uint32_t cpuThreads = render::defaultCpuThreads();
     uint32_t minSteps = 8;
     uint32_t maxSteps = 16384;
+    /// The forms min-max runs in, each on every pass (`--path`), measured side by side in one
+    /// run: their errors and times, each form's ratio to the ray march (docs/results.md).
+    std::vector<fg::PassForm> forms{fg::PassForm::Fragment, fg::PassForm::Compute};
 };
 
 /// One ray-march evaluation of the step search.
@@ -55,9 +58,23 @@ struct MethodTiming {
     double frameMs = 0.0;              ///< every pass of the frame
 };
 
+/// Min-max in one form (every pass in it): its error at the error size and its time.
+struct FormResult {
+    fg::PassForm form = fg::PassForm::Fragment;
+    double error = 0.0;
+    MethodTiming timing;
+    /// What min-max did (terms, bound hits, marched pixels) in the error and the timed frames.
+    render::MinmaxReport atErrorSize;
+    render::MinmaxReport atTimingSize;
+};
+
 struct SceneResult {
     std::string name;   ///< file stem, e.g. "colonnade"
     std::string light;  ///< light type, e.g. "spot"
+    /// One per BenchConfig::forms, in that order.
+    std::vector<FormResult> minmax;
+    /// The step search's target: the smallest of the forms' errors (they agree to ~1e-7, so
+    /// the forms share one step count, as accurate as each of them).
     double minmaxError = 0.0;
     /// Fewest steps whose error is <= minmaxError; maxSteps when `reached` is false.
     uint32_t raymarchSteps = 0;
@@ -65,15 +82,11 @@ struct SceneResult {
     bool atFloor = false;  ///< minSteps already did: fewer steps were not tried
     double raymarchError = 0.0;
     std::vector<StepsTrial> trials;  ///< in the order they ran
-    MethodTiming minmax;
     MethodTiming raymarch;
     /// Incremental integration (CPU, same settings as min-max): its error at the error size,
     /// and what it did at the timing size, its times the medians over the timed runs.
     double incrementalError = 0.0;
     minmax::IncrementalStats incremental;
-    /// What min-max did (terms, bound hits, marched pixels) in the error and the timed frames.
-    render::MinmaxReport minmaxAtErrorSize;
-    render::MinmaxReport minmaxAtTimingSize;
     double referenceSeconds = 0.0;  ///< wall time of the CPU reference, for planning runs
     double searchSeconds = 0.0;     ///< wall time of the step search
 };

@@ -36,6 +36,7 @@ struct Options {
     uint32_t frames = 5;
     uint32_t threads = vs::render::defaultCpuThreads();
     std::vector<std::string> only;
+    std::vector<std::string> forms{"fragment", "compute"};
     std::string json;
     std::string device;
 };
@@ -80,6 +81,16 @@ int run(const Options& o, const std::string& command) {
         vs::fail("--threads {}: must be between 1 and {}", o.threads, vs::minmax::kMaxCpuThreads);
     }
     info.config.cpuThreads = o.threads;
+    info.config.forms.clear();
+    for (const std::string& form : o.forms) {
+        const vs::fg::PassForm parsed =
+            form == "compute" ? vs::fg::PassForm::Compute : vs::fg::PassForm::Fragment;
+        if (std::find(info.config.forms.begin(), info.config.forms.end(), parsed) !=
+            info.config.forms.end()) {
+            vs::fail("--form {}: given twice", form);
+        }
+        info.config.forms.push_back(parsed);
+    }
     const std::vector<std::string> names = selectScenes(o.only);
     std::vector<std::filesystem::path> files;
     for (const std::string& name : names) {
@@ -119,7 +130,7 @@ int parseAndRun(int argc, char** argv) {
         "volshadow-bench: the 1D min-max method against ray marching at equal error. Per "
         "shipped scene: the error of --method minmax against the CPU reference (scatter AOV, "
         "same shadow map), the fewest ray-march steps reaching it (doubling from 8 to 16384, "
-        "then bisection), and the GPU time of both per pass; beside them the error and CPU time "
+        "then bisection), and the GPU time of both per pass, min-max in each --form side by side; beside them the error and CPU time "
         "of --method incremental. Prints a markdown report.\n"
         "Exit codes: 0 success; 1 bad input or a rendering failure; 2 malformed command line."};
     app.add_option("--scenes", o.scenes, "folder of the shipped scenes")->capture_default_str();
@@ -134,6 +145,11 @@ int parseAndRun(int argc, char** argv) {
     app.add_option("--frames", o.frames, "timed frames after the warm-up; the median is reported")
         ->capture_default_str();
     app.add_option("--threads", o.threads, "CPU threads of incremental integration")
+        ->capture_default_str();
+    app.add_option("--form", o.forms,
+                   "min-max form to measure, every pass in it (--path; repeatable, in this "
+                   "order); each form's error, time and ratio to the ray march")
+        ->check(CLI::IsMember({"fragment", "compute"}))
         ->capture_default_str();
     app.add_option("--only", o.only, "run only this scene (repeatable), e.g. --only colonnade");
     app.add_option("--json", o.json,

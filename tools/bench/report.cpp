@@ -42,11 +42,11 @@ std::optional<double> passMs(const MethodTiming& timing, const std::string& name
 
 /// Every min-max pass name of every scene, each scene's order kept: a pass only one scene has
 /// (a cube face, the prefix sums of a spot light) goes after that scene's previous pass.
-std::vector<std::string> passRows(const std::vector<SceneResult>& results) {
+std::vector<std::string> passRows(const std::vector<SceneResult>& results, size_t form) {
     std::vector<std::string> rows;
     for (const SceneResult& r : results) {
         auto insertAt = rows.begin();
-        for (const vk::PassTime& pass : r.minmax.passes) {
+        for (const vk::PassTime& pass : r.minmax[form].timing.passes) {
             auto found = std::find(rows.begin(), rows.end(), pass.name);
             if (found == rows.end()) {
                 found = rows.insert(insertAt, pass.name);
@@ -74,6 +74,84 @@ nlohmann::json timingJson(const MethodTiming& timing) {
     return {{"passes", passes}, {"scatter_ms", timing.scatterMs}, {"frame_ms", timing.frameMs}};
 }
 
+/// "a / b" of one value per form, e.g. the forms' errors.
+template <typename Cell>
+std::string perForm(const SceneResult& r, Cell cell) {
+    std::string out;
+    for (const FormResult& form : r.minmax) {
+        out += (out.empty() ? "" : " / ") + cell(form);
+    }
+    return out;
+}
+
+/// "fragment / compute", the order of the per-form cells.
+std::string formNames(const BenchConfig& c) {
+    std::string out;
+    for (const fg::PassForm form : c.forms) {
+        out += (out.empty() ? "" : " / ") + std::string(toString(form));
+    }
+    return out;
+}
+
+/// The per-pass table of one form: a row per pass, a column per scene.
+std::string passTable(const std::vector<SceneResult>& results, size_t form) {
+    std::string out = "| pass |";
+    std::string rule = "| --- |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |", r.name);
+        rule += " ---: |";
+    }
+    out += "\n" + rule + "\n";
+    for (const std::string& name : passRows(results, form)) {
+        out += fmt::format("| {}{} |", name, isScatterPass(name) ? " *" : "");
+        for (const SceneResult& r : results) {
+            const std::optional<double> ms = passMs(r.minmax[form].timing, name);
+            out += ms ? fmt::format(" {:.2f} |", *ms) : std::string(" - |");
+        }
+        out += "\n";
+    }
+    out += "| scattering part |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {:.2f} |", r.minmax[form].timing.scatterMs);
+    }
+    out += "\n| frame |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {:.2f} |", r.minmax[form].timing.frameMs);
+    }
+    // What the frame did besides traversing: marched pixels and bound hits cost a ray march.
+    out += "\n| SVD terms |";
+    for (const SceneResult& r : results) {
+        out += fmt::format(" {} |", r.minmax[form].atTimingSize.terms);
+    }
+    out += "\n| pixels marched near the epipole |";
+    for (const SceneResult& r : results) {
+        const render::MinmaxReport& m = r.minmax[form].atTimingSize;
+        out += fmt::format(" {} |", share(m.marchedPixels, m.pixels));
+    }
+    out += "\n| traversals at the iteration bound |";
+    for (const SceneResult& r : results) {
+        const render::MinmaxReport& m = r.minmax[form].atTimingSize;
+        out += fmt::format(" {} |", share(m.boundHits, m.pixels));
+    }
+    out += "\n";
+    return out;
+}
+
+/// Each form's error, timing and ratios to the ray march.
+nlohmann::json formsJson(const SceneResult& r) {
+    nlohmann::json forms = nlohmann::json::array();
+    for (const FormResult& f : r.minmax) {
+        forms.push_back({{"form", toString(f.form)},
+                         {"error", f.error},
+                         {"timing", timingJson(f.timing)},
+                         {"at_error_size", minmaxReportJson(f.atErrorSize)},
+                         {"at_timing_size", minmaxReportJson(f.atTimingSize)},
+                         {"ratio_scatter", r.raymarch.scatterMs / f.timing.scatterMs},
+                         {"ratio_frame", r.raymarch.frameMs / f.timing.frameMs}});
+    }
+    return forms;
+}
+
 }  // namespace
 
 std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& results) {
@@ -92,64 +170,51 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
         "after a warm-up run.\n\n",
         c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
         c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
-    out +=
-        "| scene | minmax error | raymarch steps at equal error | raymarch error | minmax ms "
-        "(scatter / frame) | raymarch ms (scatter / frame) | ratio scatter | ratio frame | "
-        "incremental error | incremental ms (wall / CPU) |\n";
-    out += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    const std::string forms = formNames(c);
+    out += fmt::format(
+        "Min-max runs every pass in each form ({}) with its own renderer; the ray march's steps "
+        "at equal error reach the smallest of the forms' errors, and each form's ratio is the "
+        "march's time over that form's.\n\n",
+        forms);
+    out += fmt::format(
+        "| scene | minmax error ({0}) | raymarch steps at equal error | raymarch error | minmax "
+        "ms, scatter ({0}) | minmax ms, frame ({0}) | raymarch ms (scatter / frame) | ratio "
+        "scatter ({0}) | ratio frame ({0}) | incremental error | incremental ms (wall / CPU) "
+        "|\n",
+        forms);
+    out += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const SceneResult& r : results) {
         out += fmt::format(
-            "| {} ({}) | {} | {} | {} | {:.1f} / {:.1f} | {:.1f} / {:.1f} | {} | {} | {} | {:.1f} "
-            "/ "
+            "| {} ({}) | {} | {} | {} | {} | {} | {:.1f} / {:.1f} | {} | {} | {} | {:.1f} / "
             "{:.1f} |\n",
-            r.name, r.light, percent(r.minmaxError), stepsCell(r), percent(r.raymarchError),
-            r.minmax.scatterMs, r.minmax.frameMs, r.raymarch.scatterMs, r.raymarch.frameMs,
-            ratioCell(r.raymarch.scatterMs, r.minmax.scatterMs, !r.reached),
-            ratioCell(r.raymarch.frameMs, r.minmax.frameMs, !r.reached),
+            r.name, r.light, perForm(r, [](const FormResult& f) { return percent(f.error); }),
+            stepsCell(r), percent(r.raymarchError),
+            perForm(r,
+                    [](const FormResult& f) { return fmt::format("{:.1f}", f.timing.scatterMs); }),
+            perForm(r, [](const FormResult& f) { return fmt::format("{:.1f}", f.timing.frameMs); }),
+            r.raymarch.scatterMs, r.raymarch.frameMs,
+            perForm(r,
+                    [&](const FormResult& f) {
+                        return ratioCell(r.raymarch.scatterMs, f.timing.scatterMs, !r.reached);
+                    }),
+            perForm(r,
+                    [&](const FormResult& f) {
+                        return ratioCell(r.raymarch.frameMs, f.timing.frameMs, !r.reached);
+                    }),
             percent(r.incrementalError), r.incremental.totalMs, r.incremental.cpuMs);
     }
-
-    out += fmt::format("\nMin-max GPU ms per pass at {}x{} (* = scattering part):\n\n",
-                       c.timingSize.width, c.timingSize.height);
-    out += "| pass |";
-    std::string rule = "| --- |";
+    // The forms' errors to more digits than the table's: they differ in the 7th.
+    out += "\nMin-max error, relative L1, per form (" + forms + "):";
     for (const SceneResult& r : results) {
-        out += fmt::format(" {} |", r.name);
-        rule += " ---: |";
-    }
-    out += "\n" + rule + "\n";
-    for (const std::string& name : passRows(results)) {
-        out += fmt::format("| {}{} |", name, isScatterPass(name) ? " *" : "");
-        for (const SceneResult& r : results) {
-            const std::optional<double> ms = passMs(r.minmax, name);
-            out += ms ? fmt::format(" {:.2f} |", *ms) : std::string(" - |");
-        }
-        out += "\n";
-    }
-    out += "| scattering part |";
-    for (const SceneResult& r : results) {
-        out += fmt::format(" {:.2f} |", r.minmax.scatterMs);
-    }
-    out += "\n| frame |";
-    for (const SceneResult& r : results) {
-        out += fmt::format(" {:.2f} |", r.minmax.frameMs);
-    }
-    // What the frame did besides traversing: marched pixels and bound hits cost a ray march.
-    out += "\n| SVD terms |";
-    for (const SceneResult& r : results) {
-        out += fmt::format(" {} |", r.minmaxAtTimingSize.terms);
-    }
-    out += "\n| pixels marched near the epipole |";
-    for (const SceneResult& r : results) {
-        out += fmt::format(" {} |",
-                           share(r.minmaxAtTimingSize.marchedPixels, r.minmaxAtTimingSize.pixels));
-    }
-    out += "\n| traversals at the iteration bound |";
-    for (const SceneResult& r : results) {
-        out += fmt::format(" {} |",
-                           share(r.minmaxAtTimingSize.boundHits, r.minmaxAtTimingSize.pixels));
+        out += fmt::format(" {} {};", r.name,
+                           perForm(r, [](const FormResult& f) { return fmt::format("{:.9g}", f.error); }));
     }
     out += "\n";
+    for (size_t form = 0; form < c.forms.size(); ++form) {
+        out += fmt::format("\nMin-max GPU ms per pass at {}x{}, {} form (* = scattering part):\n\n",
+                           c.timingSize.width, c.timingSize.height, toString(c.forms[form]));
+        out += passTable(results, form);
+    }
     return out;
 }
 
@@ -164,14 +229,12 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
         scenes.push_back({{"scene", r.name},
                           {"light", r.light},
                           {"minmax_error", r.minmaxError},
+                          {"minmax_forms", formsJson(r)},
                           {"raymarch_steps", r.raymarchSteps},
                           {"raymarch_steps_reached", r.reached},
                           {"raymarch_steps_at_search_floor", r.atFloor},
                           {"raymarch_error", r.raymarchError},
                           {"step_search", trials},
-                          {"minmax", timingJson(r.minmax)},
-                          {"minmax_at_error_size", minmaxReportJson(r.minmaxAtErrorSize)},
-                          {"minmax_at_timing_size", minmaxReportJson(r.minmaxAtTimingSize)},
                           {"raymarch", timingJson(r.raymarch)},
                           {"incremental_error", r.incrementalError},
                           {"incremental",
@@ -181,8 +244,6 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
                             {"fallback_cpu_ms", r.incremental.fallbackCpuMs},
                             {"marched_pixels", r.incremental.marchedPixels},
                             {"pixels", r.incremental.pixels}}},
-                          {"ratio_scatter", r.raymarch.scatterMs / r.minmax.scatterMs},
-                          {"ratio_frame", r.raymarch.frameMs / r.minmax.frameMs},
                           {"reference_seconds", r.referenceSeconds},
                           {"step_search_seconds", r.searchSeconds}});
     }
@@ -197,6 +258,7 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
         {"timing_size", {c.timingSize.width, c.timingSize.height}},
         {"shadow_size", c.shadowSize},
         {"frames", c.frames},
+        {"forms", formNames(c)},
         {"cpu_threads", c.cpuThreads},
         {"statistic", "median after a warm-up frame"},
         {"step_search", {{"min", c.minSteps}, {"max", c.maxSteps}}},
