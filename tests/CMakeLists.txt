@@ -225,6 +225,10 @@ if(NOT VOLSHADOW_SANITIZE)
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_format.sh" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(lint.clang_format PROPERTIES LABELS unit)
   # The engine's layers include only downwards (the order is in the script).
+  add_test(NAME lint.shader_interface
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_shader_interface.sh" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(lint.shader_interface PROPERTIES LABELS unit)
+
   add_test(NAME lint.layers
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/lint/check_layers.sh" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(lint.layers PROPERTIES LABELS unit)

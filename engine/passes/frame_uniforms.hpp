@@ -7,28 +7,17 @@
 
 #include "scene/light_projection.hpp"
 #include "scene/scene.hpp"
+#include "vk/std140_fields.hpp"
+
+#include "../../shaders/common/frame_uniforms.glsl.h"
 
 namespace vs::passes {
 
-// std140 with vec4s only, so the C++ layout is the GLSL layout.
+/// The block `Frame` of shaders/common/frame.glsl: its fields are defined once, for GLSL and
+/// C++, in shaders/common/frame_uniforms.glsl.h (each offset checked against std140).
 struct FrameUniforms {
-    glm::mat4 cameraViewProjection;
-    glm::vec4 cameraPosition;
-    glm::vec4 cameraForward;
-    glm::vec4 cameraRight;
-    glm::vec4 cameraUp;
-    glm::vec4 imageSize;
-    glm::vec4 lightPosition;
-    glm::vec4 lightForward;
-    glm::vec4 lightRight;
-    glm::vec4 lightUp;
-    glm::vec4 lightIntensity;
-    glm::vec4 shadowParams;
-    glm::vec4 shadowOrigin;
-    glm::vec4 sigmaS;
-    glm::vec4 sigmaT;
+    VS_STD140_FIELDS(VS_FRAME_UNIFORMS)
 };
-static_assert(sizeof(FrameUniforms) == 64 + 14 * 16, "must match shaders/common/frame.glsl");
 
 /// The camera's view-projection (Vulkan clip space, depth 0..1, y down) for a w x h image.
 glm::dmat4 cameraViewProjection(const scene::Camera& camera, double aspect);

@@ -1,21 +1,9 @@
-// Per-frame constants (the "constant registers"): camera, light, shadow map and medium.
-// Mirrored field for field by engine/passes/frame_uniforms.hpp (std140, vec4s only).
+// Per-frame constants (the "constant registers"): camera, light, shadow map and medium. The
+// fields are defined once for GLSL and C++ in common/frame_uniforms.glsl.h.
+#include "common/fields.glsl"
+#include "common/frame_uniforms.glsl.h"
 layout(set = 0, binding = 0, std140) uniform Frame {
-    mat4 cameraViewProjection;
-    vec4 cameraPosition;  // xyz; w = zfar
-    vec4 cameraForward;   // xyz; w = tan(yfov / 2)
-    vec4 cameraRight;     // xyz; w = aspect (width / height)
-    vec4 cameraUp;        // xyz; w = znear
-    vec4 imageSize;       // width, height, 1/width, 1/height
-    vec4 lightPosition;   // xyz; w = light type (0 point, 1 spot, 2 directional)
-    vec4 lightForward;    // xyz: direction light travels; w = cos(outer cone)
-    vec4 lightRight;      // xyz; w = cos(inner cone)
-    vec4 lightUp;         // xyz; w = tan(half angle) of the spot map
-    vec4 lightIntensity;  // rgb: I0 or E; w = 1 with a projector texture
-    vec4 shadowParams;    // x = map size, y = depth range, z = directional radius, w = relative bias
-    vec4 shadowOrigin;    // xyz: map origin (light or directional start plane); w = absolute bias
-    vec4 sigmaS;          // rgb; w = g
-    vec4 sigmaT;          // rgb; w = ray-march steps
+    VS_FRAME_UNIFORMS(VS_FIELD, VS_FIELD_ARRAY)
 } frame;
 
 const float kPi = 3.14159265358979;

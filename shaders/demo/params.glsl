@@ -1,6 +1,5 @@
+#include "common/fields.glsl"
+#include "demo/demo_params.glsl.h"
 layout(push_constant) uniform DemoParams {
-    vec2 size;       // target size in texels
-    vec2 axis;       // blur: (1,0) or (0,1)
-    float frequency; // pattern
-    float sigma;     // blur
+    VS_DEMO_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } params;

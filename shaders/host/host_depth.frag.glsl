@@ -7,9 +7,9 @@
 #include "host/host_params.glsl"
 
 layout(set = 0, binding = 1) uniform sampler2D hostDepth;
-layout(push_constant) uniform Push {
-    HostDepthParams host;
-};
+layout(push_constant) uniform HostDepth {
+    VS_HOST_DEPTH_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
+} host;
 
 layout(location = 0) out float surfaceDistance;
 

@@ -8,9 +8,9 @@ layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
 #if !defined(NO_SCATTER)
 layout(set = 0, binding = 4) uniform sampler2D scatterRadiance;
 #endif
-layout(push_constant) uniform Push {
-    HostOutputParams host;
-};
+layout(push_constant) uniform HostOutput {
+    VS_HOST_OUTPUT_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
+} host;
 
 // The host's pixel (x, y) is volshadow's (x, H - 1 - y) when its rows run bottom to top.
 vec2 hostPixel() {

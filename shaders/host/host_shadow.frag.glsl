@@ -12,11 +12,11 @@
 
 layout(set = 0, binding = 1) uniform sampler2D hostShadow;
 layout(set = 0, binding = 6, std140) uniform HostShadow {
-    HostShadowParams hs;
-};
-layout(push_constant) uniform Push {
-    HostFaceParams face;
-};
+    VS_HOST_SHADOW_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
+} hs;
+layout(push_constant) uniform HostFace {
+    VS_HOST_FACE_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
+} face;
 
 layout(location = 0) out float storedDistance;
 

@@ -4,12 +4,13 @@
 // and max of children 2n and 2n+1 of level k-1; the last node of an odd-width level copies
 // its lone child. Rendered into the level's rectangle of its texture (the scissor); both
 // ping-pong textures share the tree atlas layout (engine/passes/minmax/tree_atlas.hpp).
+#include "common/fields.glsl"
+#include "minmax/minmax_push_constants.glsl.h"
 #include "minmax/tree_node.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D previous;  // holds level k-1
 layout(push_constant) uniform Level {
-    vec4 source;  // xy: origin of level k-1, z: its width
-    vec4 target;  // xy: origin of level k, zw: atlas width and height
+    VS_MINMAX_LEVEL_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } level;
 
 layout(location = 0) out vec2 minMax;

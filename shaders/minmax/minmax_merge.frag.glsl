@@ -3,10 +3,12 @@
 // The odd levels of the min-max tree, built in the second ping-pong texture, copied into the
 // same rectangle of the first, so that the traversal reads every node from one texture
 // (engine/passes/minmax/tree_atlas.hpp). One draw per odd level, its rectangle the scissor.
+#include "common/fields.glsl"
+#include "minmax/minmax_push_constants.glsl.h"
 
 layout(set = 0, binding = 0) uniform sampler2D oddLevels;
 layout(push_constant) uniform Atlas {
-    vec4 size;  // atlas width, height
+    VS_MINMAX_MERGE_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } atlas;
 
 layout(location = 0) out vec2 minMax;

@@ -4,10 +4,12 @@
 // j - m k >= 0 of in(j - m k), k = r^s in pass s. After ceil(log_r(columns)) passes each
 // texel holds the sum of itself and everything to its left. Radix 2 is Hillis-Steele; a
 // larger radix trades passes (each one writes the whole table) for reads.
+#include "common/fields.glsl"
+#include "minmax/minmax_push_constants.glsl.h"
 
 layout(set = 0, binding = 0) uniform sampler2D partial;
 layout(push_constant) uniform Step {
-    vec4 size;  // width, height, k, r
+    VS_PREFIX_STEP_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } step;
 
 layout(location = 0) out vec4 sum;

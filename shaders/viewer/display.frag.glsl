@@ -4,15 +4,14 @@
 // final = surface * transmittance + scatter as a host composites it, encoded for display with
 // the tone curve of `volshadow render` PNGs, or kept linear for the EXR of a saved frame.
 #include "common/display_encode.glsl"
+#include "common/fields.glsl"
+#include "viewer/display_params.glsl.h"
 
 layout(set = 0, binding = 0) uniform sampler2D surfaceRadiance;
 layout(set = 0, binding = 1) uniform sampler2D scatterRadiance;  // alpha: the min-max status
 layout(set = 0, binding = 2) uniform sampler2D transmittance;
 layout(push_constant) uniform DisplayParams {
-    vec2 size;
-    float exposure;
-    float aov;     // tools/viewer DisplayAov: 0 final, 1 scatter, 2 transmittance, 3 status
-    float encode;  // 1: display codes, 0: linear
+    VS_DISPLAY_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } params;
 
 layout(location = 0) out vec4 display;

@@ -96,9 +96,10 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
         log(fmt::format("{}: minmax ({}) error {:.4g}", result.name, toString(form.form),
                         form.error));
         if (!std::isfinite(form.error)) {
-            fail("{}: the min-max image ({} form) has NaN or infinite samples (or the reference "
-                 "is black)",
-                 result.name, toString(form.form));
+            fail(
+                "{}: the min-max image ({} form) has NaN or infinite samples (or the reference "
+                "is black)",
+                result.name, toString(form.form));
         }
         result.minmaxError = i == 0 ? form.error : std::min(result.minmaxError, form.error);
         result.minmax.push_back(form);

@@ -130,7 +130,8 @@ int parseAndRun(int argc, char** argv) {
         "volshadow-bench: the 1D min-max method against ray marching at equal error. Per "
         "shipped scene: the error of --method minmax against the CPU reference (scatter AOV, "
         "same shadow map), the fewest ray-march steps reaching it (doubling from 8 to 16384, "
-        "then bisection), and the GPU time of both per pass, min-max in each --form side by side; beside them the error and CPU time "
+        "then bisection), and the GPU time of both per pass, min-max in each --form side by side; "
+        "beside them the error and CPU time "
         "of --method incremental. Prints a markdown report.\n"
         "Exit codes: 0 success; 1 bad input or a rendering failure; 2 malformed command line."};
     app.add_option("--scenes", o.scenes, "folder of the shipped scenes")->capture_default_str();

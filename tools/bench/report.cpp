@@ -206,8 +206,9 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     // The forms' errors to more digits than the table's: they differ in the 7th.
     out += "\nMin-max error, relative L1, per form (" + forms + "):";
     for (const SceneResult& r : results) {
-        out += fmt::format(" {} {};", r.name,
-                           perForm(r, [](const FormResult& f) { return fmt::format("{:.9g}", f.error); }));
+        out += fmt::format(" {} {};", r.name, perForm(r, [](const FormResult& f) {
+                               return fmt::format("{:.9g}", f.error);
+                           }));
     }
     out += "\n";
     for (size_t form = 0; form < c.forms.size(); ++form) {

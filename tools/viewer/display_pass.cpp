@@ -1,16 +1,16 @@
 #include "viewer/display_pass.hpp"
 
 #include "vk/pipeline.hpp"
+#include "vk/std140_fields.hpp"
+
+#include "../../shaders/viewer/display_params.glsl.h"
 
 namespace vs::viewer {
 
 namespace {
-// Mirrors the push constants of shaders/viewer/display.frag.glsl.
+// The fields: shaders/viewer/display_params.glsl.h.
 struct DisplayParams {
-    float size[2];
-    float exposure;
-    float aov;
-    float encode;
+    VS_STD140_FIELDS(VS_DISPLAY_PARAMS)
 };
 }  // namespace
 
@@ -25,22 +25,22 @@ fg::ImageHandle addDisplayPass(fg::FrameGraph& graph, const passes::PassResource
         out = builder.writeColor(target, 0);
         return [&resources, inputs, aov, exposure, encode, target](fg::PassContext& ctx) {
             const fg::ImageDesc& desc = ctx.image(target).desc;
-            const DisplayParams params{{float(desc.width), float(desc.height)},
-                                       exposure,
-                                       float(static_cast<int>(aov)),
-                                       encode ? 1.0f : 0.0f};
+            const DisplayParams params{.size = {float(desc.width), float(desc.height)},
+                                       .exposure = exposure,
+                                       .aov = float(static_cast<int>(aov)),
+                                       .encode = encode ? 1.0f : 0.0f};
             const vk::Pipeline& pipeline =
                 resources.pipelines.graphics({.fragmentShader = "viewer/display.frag",
                                               .colorFormats = {desc.format},
-                                              .bindings = {{0}, {1}, {2}},
                                               .pushConstantBytes = sizeof(DisplayParams)});
-            vk::DescriptorWrites writes;
-            writes.sampled(0, ctx.image(inputs.surfaceRadiance).view, resources.nearest);
-            writes.sampled(1, ctx.image(inputs.scatter).view, resources.nearest);
-            writes.sampled(2, ctx.image(inputs.transmittance).view, resources.nearest);
+            vk::ShaderWrites writes(pipeline);
+            writes.sampled("surfaceRadiance", ctx.image(inputs.surfaceRadiance).view,
+                           resources.nearest);
+            writes.sampled("scatterRadiance", ctx.image(inputs.scatter).view, resources.nearest);
+            writes.sampled("transmittance", ctx.image(inputs.transmittance).view,
+                           resources.nearest);
             VkCommandBuffer cmd = ctx.commandBuffer();
-            pipeline.bind(cmd);
-            pipeline.push(cmd, writes);
+            writes.bindAndPush(cmd);
             pipeline.pushConstants(cmd, params);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         };

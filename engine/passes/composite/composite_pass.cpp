@@ -27,27 +27,24 @@ CompositeOutputs addCompositePass(fg::FrameGraph& graph, const PassResources& re
             out.finalRadiance = builder.writeColor(finalImage, 0);
             out.transmittance = builder.writeColor(transmittance, 1);
             return [&resources, surface, surfaceDistance, scatter](fg::PassContext& ctx) {
-                const VkShaderStageFlags stage = VK_SHADER_STAGE_FRAGMENT_BIT;
                 const vk::Pipeline& pipeline = resources.pipelines.graphics(
                     {.fragmentShader = scatter.valid() ? "composite/composite.frag"
                                        : resources.scene.medium
                                            ? "composite/composite_no_scatter.frag"
                                            : "composite/composite_no_medium.frag",
-                     .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT},
-                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stage},
-                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},
-                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage},
-                                  {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stage}}});
-                vk::DescriptorWrites writes;
-                writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-                writes.sampled(1, ctx.image(surface).view, resources.nearest);
-                writes.sampled(2, ctx.image(surfaceDistance).view, resources.nearest);
+                     .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT,
+                                      VK_FORMAT_R32G32B32A32_SFLOAT}});
+                vk::ShaderWrites writes(pipeline);
+                writes.uniformBuffer("frame", resources.frameUniforms, 0,
+                                     resources.frameUniformBytes);
+                writes.sampled("surfaceRadiance", ctx.image(surface).view, resources.nearest);
+                writes.sampled("surfaceDistanceMap", ctx.image(surfaceDistance).view,
+                               resources.nearest);
                 if (scatter.valid()) {
-                    writes.sampled(3, ctx.image(scatter).view, resources.nearest);
+                    writes.sampled("scatterRadiance", ctx.image(scatter).view, resources.nearest);
                 }
                 VkCommandBuffer cmd = ctx.commandBuffer();
-                pipeline.bind(cmd);
-                pipeline.push(cmd, writes);
+                writes.bindAndPush(cmd);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             };
         });

@@ -4,25 +4,20 @@
 
 #include "vk/context.hpp"
 #include "vk/pipeline.hpp"
+#include "vk/std140_fields.hpp"
+
+#include "../../../shaders/demo/demo_params.glsl.h"
 
 namespace vs::passes {
 
 namespace {
 
-// Mirrors shaders/demo/params.glsl.
+// The fields: shaders/demo/demo_params.glsl.h.
 struct DemoParams {
-    float size[2];
-    float axis[2];
-    float frequency;
-    float sigma;
+    VS_STD140_FIELDS(VS_DEMO_PARAMS)
 };
 
-constexpr uint32_t kGroupSize = 8;
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-
-uint32_t groups(uint32_t texels) {
-    return (texels + kGroupSize - 1) / kGroupSize;
-}
 
 }  // namespace
 
@@ -35,21 +30,11 @@ struct DemoPasses::Pipelines {
                                                    .pushConstantBytes = sizeof(DemoParams)}),
           blurFragment(context, vk::GraphicsPipelineDesc{.fragmentShader = "demo/blur.frag",
                                                          .colorFormats = {kFormat},
-                                                         .bindings = {{0}},
                                                          .pushConstantBytes = sizeof(DemoParams)}),
-          patternCompute(context,
-                         vk::ComputePipelineDesc{.shader = "demo/pattern.comp",
-                                                 .bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                                               VK_SHADER_STAGE_COMPUTE_BIT}},
-                                                 .pushConstantBytes = sizeof(DemoParams)}),
-          blurCompute(
-              context,
-              vk::ComputePipelineDesc{
-                  .shader = "demo/blur.comp",
-                  .bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                VK_SHADER_STAGE_COMPUTE_BIT},
-                               {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT}},
-                  .pushConstantBytes = sizeof(DemoParams)}) {}
+          patternCompute(context, vk::ComputePipelineDesc{.shader = "demo/pattern.comp",
+                                                          .pushConstantBytes = sizeof(DemoParams)}),
+          blurCompute(context, vk::ComputePipelineDesc{.shader = "demo/blur.comp",
+                                                       .pushConstantBytes = sizeof(DemoParams)}) {}
 
     vk::Sampler nearest;
     vk::Pipeline patternFragment;
@@ -71,7 +56,8 @@ fg::ImageHandle DemoPasses::addPattern(fg::FrameGraph& graph, uint32_t width, ui
             target.valid()
                 ? target
                 : builder.create(name, {.width = width, .height = height, .format = kFormat});
-        const DemoParams params{{float(width), float(height)}, {0, 0}, frequency, 0};
+        const DemoParams params{
+            .size = {float(width), float(height)}, .axis = {0, 0}, .frequency = frequency};
         if (form == fg::PassForm::Fragment) {
             written = builder.writeColor(image, 0);
             return [&p, params](fg::PassContext& ctx) {
@@ -82,12 +68,11 @@ fg::ImageHandle DemoPasses::addPattern(fg::FrameGraph& graph, uint32_t width, ui
         }
         written = builder.write(image, fg::access::kStorageWriteCompute);
         return [&p, params, image, width, height](fg::PassContext& ctx) {
-            vk::DescriptorWrites writes;
-            writes.storageImage(0, ctx.image(image).view);
-            p.patternCompute.bind(ctx.commandBuffer());
-            p.patternCompute.push(ctx.commandBuffer(), writes);
+            vk::ShaderWrites writes(p.patternCompute);
+            writes.storageImage("target", ctx.image(image).view);
+            writes.bindAndPush(ctx.commandBuffer());
             p.patternCompute.pushConstants(ctx.commandBuffer(), params);
-            vkCmdDispatch(ctx.commandBuffer(), groups(width), groups(height), 1);
+            p.patternCompute.dispatchCovering(ctx.commandBuffer(), width, height);
         };
     });
     return written;
@@ -107,18 +92,16 @@ fg::ImageHandle DemoPasses::addBlur(fg::FrameGraph& graph, fg::ImageHandle sourc
                     : builder.create(fmt::format("blurred-{}", suffix),
                                      {.width = width, .height = height, .format = kFormat});
             const DemoParams params{
-                {float(width), float(height)},
-                {axis == BlurAxis::X ? 1.0f : 0.0f, axis == BlurAxis::Y ? 1.0f : 0.0f},
-                0,
-                sigma};
+                .size = {float(width), float(height)},
+                .axis = {axis == BlurAxis::X ? 1.0f : 0.0f, axis == BlurAxis::Y ? 1.0f : 0.0f},
+                .sigma = sigma};
             if (form == fg::PassForm::Fragment) {
                 builder.read(source, fg::access::kSampledFragment);
                 written = builder.writeColor(image, 0);
                 return [&p, params, source](fg::PassContext& ctx) {
-                    vk::DescriptorWrites writes;
-                    writes.sampled(0, ctx.image(source).view, p.nearest.handle());
-                    p.blurFragment.bind(ctx.commandBuffer());
-                    p.blurFragment.push(ctx.commandBuffer(), writes);
+                    vk::ShaderWrites writes(p.blurFragment);
+                    writes.sampled("source", ctx.image(source).view, p.nearest.handle());
+                    writes.bindAndPush(ctx.commandBuffer());
                     p.blurFragment.pushConstants(ctx.commandBuffer(), params);
                     vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
                 };
@@ -126,13 +109,12 @@ fg::ImageHandle DemoPasses::addBlur(fg::FrameGraph& graph, fg::ImageHandle sourc
             builder.read(source, fg::access::kSampledCompute);
             written = builder.write(image, fg::access::kStorageWriteCompute);
             return [&p, params, source, image, width, height](fg::PassContext& ctx) {
-                vk::DescriptorWrites writes;
-                writes.sampled(0, ctx.image(source).view, p.nearest.handle());
-                writes.storageImage(1, ctx.image(image).view);
-                p.blurCompute.bind(ctx.commandBuffer());
-                p.blurCompute.push(ctx.commandBuffer(), writes);
+                vk::ShaderWrites writes(p.blurCompute);
+                writes.sampled("source", ctx.image(source).view, p.nearest.handle());
+                writes.storageImage("target", ctx.image(image).view);
+                writes.bindAndPush(ctx.commandBuffer());
                 p.blurCompute.pushConstants(ctx.commandBuffer(), params);
-                vkCmdDispatch(ctx.commandBuffer(), groups(width), groups(height), 1);
+                p.blurCompute.dispatchCovering(ctx.commandBuffer(), width, height);
             };
         });
     return written;

@@ -11,8 +11,6 @@ namespace vs::passes {
 
 namespace {
 
-constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
-constexpr uint32_t kHostShadowBinding = 6;
 constexpr std::array<const char*, 6> kFaceNames{"+x", "-x", "+y", "-y", "+z", "-z"};
 
 }  // namespace
@@ -28,18 +26,15 @@ fg::ImageHandle addHostDepthPass(fg::FrameGraph& graph, const PassResources& res
                      {.width = width, .height = height, .format = VK_FORMAT_R32_SFLOAT}),
             0);
         return [&resources, hostDepth, params, layout = hostUse.layout](fg::PassContext& ctx) {
-            const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                {.fragmentShader = "host/host_depth.frag",
-                 .colorFormats = {VK_FORMAT_R32_SFLOAT},
-                 .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
-                 .pushConstantBytes = sizeof(HostDepthParams)});
-            vk::DescriptorWrites writes;
-            writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-            writes.sampled(1, ctx.image(hostDepth).view, resources.nearest, layout);
+            const vk::Pipeline& pipeline =
+                resources.pipelines.graphics({.fragmentShader = "host/host_depth.frag",
+                                              .colorFormats = {VK_FORMAT_R32_SFLOAT},
+                                              .pushConstantBytes = sizeof(HostDepthParams)});
+            vk::ShaderWrites writes(pipeline);
+            writes.uniformBuffer("frame", resources.frameUniforms, 0, resources.frameUniformBytes);
+            writes.sampled("hostDepth", ctx.image(hostDepth).view, resources.nearest, layout);
             VkCommandBuffer cmd = ctx.commandBuffer();
-            pipeline.bind(cmd);
-            pipeline.push(cmd, writes);
+            writes.bindAndPush(cmd);
             pipeline.pushConstants(cmd, params);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         };
@@ -73,29 +68,24 @@ fg::ImageHandle addHostShadowPasses(fg::FrameGraph& graph, const PassResources& 
             const uint32_t layers = layersOfFace[face];
             return [&resources, hostShadow, axes, layers, uniforms,
                     layout = hostUse.layout](fg::PassContext& ctx) {
-                const vk::Pipeline& pipeline = resources.pipelines.graphics(
-                    {.fragmentShader = "host/host_shadow.frag",
-                     .colorFormats = {VK_FORMAT_R32_SFLOAT},
-                     .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                                  {kHostShadowBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                   kFragment}},
-                     .pushConstantBytes = sizeof(HostFaceParams)});
+                const vk::Pipeline& pipeline =
+                    resources.pipelines.graphics({.fragmentShader = "host/host_shadow.frag",
+                                                  .colorFormats = {VK_FORMAT_R32_SFLOAT},
+                                                  .pushConstantBytes = sizeof(HostFaceParams)});
                 VkCommandBuffer cmd = ctx.commandBuffer();
-                pipeline.bind(cmd);
                 // One draw per host layer that can supply the face, each through a 2D view of
                 // it; the texels no drawn layer holds keep the clear (no occluder).
                 for (uint32_t layer = 0; layer < 6; ++layer) {
                     if ((layers & (1u << layer)) == 0) {
                         continue;
                     }
-                    vk::DescriptorWrites writes;
-                    writes.uniformBuffer(0, resources.frameUniforms, 0,
+                    vk::ShaderWrites writes(pipeline);
+                    writes.uniformBuffer("frame", resources.frameUniforms, 0,
                                          resources.frameUniformBytes);
-                    writes.sampled(1, ctx.image(hostShadow).subresourceView(0, layer),
+                    writes.sampled("hostShadow", ctx.image(hostShadow).subresourceView(0, layer),
                                    resources.nearest, layout);
-                    writes.uniformBuffer(kHostShadowBinding, uniforms, 0, sizeof(HostShadowParams));
-                    pipeline.push(cmd, writes);
+                    writes.uniformBuffer("hs", uniforms, 0, sizeof(HostShadowParams));
+                    writes.bindAndPush(cmd);
                     HostFaceParams params = axes;
                     params.layer.x = float(layer);
                     pipeline.pushConstants(cmd, params);
@@ -114,10 +104,19 @@ vk::GraphicsPipelineDesc outputPipeline(const char* shader, std::vector<VkFormat
     return {.fragmentShader = shader,
             .colorFormats = std::move(formats),
             .blend = blend,
-            .bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFragment},
-                         {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment},
-                         {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFragment}},
             .pushConstantBytes = sizeof(HostOutputParams)};
+}
+
+/// What the output and composite passes read (host/host_output_inputs.glsl); `scatter`
+/// invalid for the NO_SCATTER variants.
+void writeOutputInputs(vk::ShaderWrites& writes, const PassResources& resources,
+                       fg::PassContext& ctx, fg::ImageHandle surfaceDistance,
+                       fg::ImageHandle scatter) {
+    writes.uniformBuffer("frame", resources.frameUniforms, 0, resources.frameUniformBytes);
+    writes.sampled("surfaceDistanceMap", ctx.image(surfaceDistance).view, resources.nearest);
+    if (scatter.valid()) {
+        writes.sampled("scatterRadiance", ctx.image(scatter).view, resources.nearest);
+    }
 }
 
 }  // namespace
@@ -143,21 +142,16 @@ void addHostOutputPass(fg::FrameGraph& graph, const PassResources& resources,
         (void)b.writeColor(scatterTarget, 0);
         (void)b.writeColor(transmittanceTarget, 1);
         const HostOutputParams params{
-            glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, float(static_cast<int>(alpha)), 0.0f)};
+            .mode = glm::vec4(flipRows ? 1.0f : 0.0f, 0.0f, float(static_cast<int>(alpha)), 0.0f)};
         return [&resources, scatter, surfaceDistance, format, params,
                 absorbing](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline = resources.pipelines.graphics(outputPipeline(
                 absorbing ? "host/host_output_no_scatter.frag" : "host/host_output.frag",
                 {format, format}, vk::Blend::None));
-            vk::DescriptorWrites writes;
-            writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-            writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
-            if (!absorbing) {
-                writes.sampled(4, ctx.image(scatter).view, resources.nearest);
-            }
+            vk::ShaderWrites writes(pipeline);
+            writeOutputInputs(writes, resources, ctx, surfaceDistance, scatter);
             VkCommandBuffer cmd = ctx.commandBuffer();
-            pipeline.bind(cmd);
-            pipeline.push(cmd, writes);
+            writes.bindAndPush(cmd);
             pipeline.pushConstants(cmd, params);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         };
@@ -180,12 +174,6 @@ void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,
             const float flip = flipRows ? 1.0f : 0.0f;
             return [&resources, scatter, surfaceDistance, format, flip,
                     absorbing](fg::PassContext& ctx) {
-                vk::DescriptorWrites writes;
-                writes.uniformBuffer(0, resources.frameUniforms, 0, resources.frameUniformBytes);
-                writes.sampled(3, ctx.image(surfaceDistance).view, resources.nearest);
-                if (!absorbing) {
-                    writes.sampled(4, ctx.image(scatter).view, resources.nearest);
-                }
                 VkCommandBuffer cmd = ctx.commandBuffer();
                 for (const vk::Blend blend : {vk::Blend::Multiply, vk::Blend::Add}) {
                     if (absorbing && blend == vk::Blend::Add) {
@@ -196,9 +184,11 @@ void addHostCompositePass(fg::FrameGraph& graph, const PassResources& resources,
                                                  : "host/host_composite.frag",
                                        {format}, blend));
                     const HostOutputParams params{
-                        glm::vec4(flip, blend == vk::Blend::Multiply ? 1.0f : 0.0f, 0.0f, 0.0f)};
-                    pipeline.bind(cmd);
-                    pipeline.push(cmd, writes);
+                        .mode = glm::vec4(flip, blend == vk::Blend::Multiply ? 1.0f : 0.0f, 0.0f,
+                                          0.0f)};
+                    vk::ShaderWrites writes(pipeline);
+                    writeOutputInputs(writes, resources, ctx, surfaceDistance, scatter);
+                    writes.bindAndPush(cmd);
                     pipeline.pushConstants(cmd, params);
                     vkCmdDraw(cmd, 3, 1, 0, 0);
                 }

@@ -6,6 +6,7 @@
 
 #include "passes/minmax/minmax_pass_list.hpp"
 #include "passes/minmax/minmax_passes.hpp"
+#include "passes/minmax/minmax_push_constants.hpp"
 
 namespace vs::passes::minmax_pass {
 
@@ -64,13 +65,13 @@ fg::ImageHandle addPrefixSums(fg::FrameGraph& graph, const Env& env, fg::ImageHa
                 const fg::ImageHandle source = prefix;
                 b.read(source, sampled);
                 prefix = b.writeColor(b.create(fmt::format("prefix-{}", step + 1), desc), 0);
-                const glm::vec4 size(float(desc.width), float(desc.height), float(reach),
-                                     float(kPrefixRadix));
+                const PrefixStepParams size{.size = glm::vec4(float(desc.width), float(desc.height),
+                                                              float(reach), float(kPrefixRadix))};
                 return [env, source, size](fg::PassContext& ctx) {
                     const vk::Pipeline& pipeline = env.resources.pipelines.graphics(
                         {.fragmentShader = "minmax/prefix_step.frag",
                          .colorFormats = {VK_FORMAT_R32G32B32A32_SFLOAT},
-                         .pushConstantBytes = sizeof(glm::vec4)});
+                         .pushConstantBytes = sizeof(PrefixStepParams)});
                     vk::ShaderWrites writes(pipeline);
                     writes.sampled("partial", ctx.image(source).view, env.resources.nearest);
                     writes.bindAndPush(ctx.commandBuffer());

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "passes/minmax/minmax_pass_list.hpp"
+#include "passes/minmax/minmax_push_constants.hpp"
 
 namespace vs::passes::minmax_pass {
 
@@ -65,24 +66,23 @@ fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle l
                 tree[parity] =
                     // First use: nothing to keep (no texel outside a level's rectangle is read).
                     b.writeColor(tree[parity], 0, first ? fg::LoadOp::DontCare : fg::LoadOp::Load);
-                const glm::vec4 sourceInfo(glm::vec2(atlas.origin[k - 1]),
-                                           float(atlas.width[k - 1]), 0.0f);
-                const glm::vec4 targetInfo(glm::vec2(atlas.origin[k]), float(atlas.atlasWidth),
-                                           float(atlas.atlasHeight));
+                const MinmaxLevelParams params{
+                    .source =
+                        glm::vec4(glm::vec2(atlas.origin[k - 1]), float(atlas.width[k - 1]), 0.0f),
+                    .target = glm::vec4(glm::vec2(atlas.origin[k]), float(atlas.atlasWidth),
+                                        float(atlas.atlasHeight))};
                 const glm::uvec2 origin = atlas.origin[k];
                 const uint32_t width = atlas.width[k];
-                return [env, source, sourceInfo, targetInfo, origin, width,
-                        slices](fg::PassContext& ctx) {
+                return [env, source, params, origin, width, slices](fg::PassContext& ctx) {
                     const vk::Pipeline& pipeline = env.resources.pipelines.graphics(
                         {.fragmentShader = "minmax/minmax_level.frag",
                          .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
-                         .pushConstantBytes = 2 * sizeof(glm::vec4)});
+                         .pushConstantBytes = sizeof(MinmaxLevelParams)});
                     vk::ShaderWrites writes(pipeline);
                     writes.sampled("previous", ctx.image(source).view, env.resources.nearest);
                     VkCommandBuffer cmd = ctx.commandBuffer();
                     writes.bindAndPush(cmd);
-                    const glm::vec4 params[2] = {sourceInfo, targetInfo};
-                    pipeline.pushConstants(cmd, params, sizeof(params));
+                    pipeline.pushConstants(cmd, params);
                     setScissor(cmd, origin, width, slices);  // only this level's rectangle
                     vkCmdDraw(cmd, 3, 1, 0, 0);
                 };
@@ -92,12 +92,13 @@ fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle l
         const fg::ImageHandle odd = tree[1];
         b.read(odd, sampled);
         tree[0] = b.writeColor(tree[0], 0, fg::LoadOp::Load);
-        const glm::vec4 size(float(atlas.atlasWidth), float(atlas.atlasHeight), 0.0f, 0.0f);
+        const MinmaxMergeParams size{
+            .size = glm::vec4(float(atlas.atlasWidth), float(atlas.atlasHeight), 0.0f, 0.0f)};
         return [env, atlas, odd, size, slices](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline =
                 env.resources.pipelines.graphics({.fragmentShader = "minmax/minmax_merge.frag",
                                                   .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
-                                                  .pushConstantBytes = sizeof(glm::vec4)});
+                                                  .pushConstantBytes = sizeof(MinmaxMergeParams)});
             vk::ShaderWrites writes(pipeline);
             writes.sampled("oddLevels", ctx.image(odd).view, env.resources.nearest);
             VkCommandBuffer cmd = ctx.commandBuffer();

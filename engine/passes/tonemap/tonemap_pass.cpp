@@ -1,14 +1,16 @@
 #include "passes/tonemap/tonemap_pass.hpp"
 
 #include "vk/pipeline.hpp"
+#include "vk/std140_fields.hpp"
+
+#include "../../../shaders/tonemap/tone_params.glsl.h"
 
 namespace vs::passes {
 
 namespace {
-// Mirrors shaders/tonemap/tonemap.frag.glsl.
+// The fields: shaders/tonemap/tone_params.glsl.h.
 struct ToneParams {
-    float size[2];
-    float exposure;
+    VS_STD140_FIELDS(VS_TONE_PARAMS)
 };
 }  // namespace
 
@@ -26,18 +28,16 @@ fg::ImageHandle addTonemapPass(fg::FrameGraph& graph, const PassResources& resou
                           {.width = width, .height = height, .format = VK_FORMAT_R8G8B8A8_UNORM});
             builder.read(radiance, fg::access::kSampledFragment);
             out = builder.writeColor(display, 0);
-            const ToneParams params{{float(width), float(height)}, exposure};
+            const ToneParams params{.size = {float(width), float(height)}, .exposure = exposure};
             return [&resources, radiance, params](fg::PassContext& ctx) {
                 const vk::Pipeline& pipeline =
                     resources.pipelines.graphics({.fragmentShader = "tonemap/tonemap.frag",
                                                   .colorFormats = {VK_FORMAT_R8G8B8A8_UNORM},
-                                                  .bindings = {{0}},
                                                   .pushConstantBytes = sizeof(ToneParams)});
-                vk::DescriptorWrites writes;
-                writes.sampled(0, ctx.image(radiance).view, resources.nearest);
+                vk::ShaderWrites writes(pipeline);
+                writes.sampled("radiance", ctx.image(radiance).view, resources.nearest);
                 VkCommandBuffer cmd = ctx.commandBuffer();
-                pipeline.bind(cmd);
-                pipeline.push(cmd, writes);
+                writes.bindAndPush(cmd);
                 pipeline.pushConstants(cmd, params);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             };
