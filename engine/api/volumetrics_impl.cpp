@@ -13,6 +13,7 @@
 #include "passes/frame_uniforms.hpp"
 #include "passes/host_io/host_io_passes.hpp"
 #include "passes/host_io/host_shadow_coverage.hpp"
+#include "passes/minmax/minmax_forms.hpp"
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "scene/scene_validation.hpp"
 
@@ -86,6 +87,7 @@ void checkSettings(const volshadow::Settings& s) {
     if (s.method == volshadow::Method::Minmax) {
         minmax::validateMinmaxSettings(s.minmax);
     }
+    (void)passes::passFormsOf(s.path, s.passForms, "settings.passForms");
 }
 
 void checkOutput(const volshadow::OutputDesc& o) {
@@ -277,10 +279,13 @@ void VolumetricsImpl::update(uint32_t index, const volshadow::FrameInputs& input
     }
     fg::ImageHandle scatter;
     if (scattering) {
+        const passes::PassForms forms = passes::passFormsOf(
+            inputs.settings.path, inputs.settings.passForms, "settings.passForms");
         const effect::VolumetricsInputs volumetrics{
             .width = width,
             .height = height,
-            .form = inputs.settings.path,
+            .form = forms.raymarch,
+            .minmaxForms = forms.minmax,
             .surfaceDistance = surface,
             .shadowMap = shadowMap,
             .minmax = slot.minmaxFrame ? slot.minmax.get() : nullptr,

@@ -45,31 +45,15 @@ const char* toString(Aov aov) {
 }
 
 fg::PassForm raymarchForm(const RenderSettings& settings) {
-    auto found = settings.passForms.find("raymarch");
-    return found == settings.passForms.end() ? settings.path : found->second;
+    return passes::passFormsOf(settings.path, settings.passForms, "passForms").raymarch;
 }
 
 passes::MinmaxForms minmaxForms(const RenderSettings& settings) {
-    passes::MinmaxForms forms = passes::MinmaxForms::all(settings.path);
-    for (const auto& [name, form] : settings.passForms) {
-        if (const std::optional<passes::MinmaxPass> pass = passes::minmaxPassNamed(name)) {
-            forms[*pass] = form;
-        }
-    }
-    return forms;
+    return passes::passFormsOf(settings.path, settings.passForms, "passForms").minmax;
 }
 
 void validateSettings(const RenderSettings& s) {
-    for (const auto& [name, form] : s.passForms) {
-        if (name != "raymarch" && !passes::minmaxPassNamed(name)) {
-            failField("passForms", name,
-                      "is not a pass with two forms (raymarch, rectify, tree, prefix, scatter, "
-                      "epipole, unshadowed)");
-        }
-        if (form != fg::PassForm::Fragment && form != fg::PassForm::Compute) {
-            failField("passForms", name, "the form must be fragment or compute");
-        }
-    }
+    (void)passes::passFormsOf(s.path, s.passForms, "passForms");
     if (s.width == 0 || s.height == 0 || s.width > dx9::kMaxImageSide ||
         s.height > dx9::kMaxImageSide) {
         failField("size", fmt::format("{}x{}", s.width, s.height),

@@ -27,6 +27,7 @@
 #include "passes/shadow_map/shadow_map_pass.hpp"
 #include "render/renderer.hpp"
 #include "scene/light_projection.hpp"
+#include "support/measured_bound.hpp"
 #include "support/shipped_scenes.hpp"
 #include "vk/device_requirements.hpp"
 #include "vk/pipeline_library.hpp"
@@ -655,6 +656,41 @@ TEST_F(HostApi, MinmaxThroughTheHostMatchesTheOwnRenderer) {
     }
 }
 
+// A host picks each pass's form as --pass-form does (Settings::path, Settings::passForms): the
+// compute forms run the same GLSL functions, so the frame matches the fragment one up to the
+// prefix sums' order of addition (3.6e-7 relative L1 in tests/gpu/minmax_forms_test.cpp).
+TEST_F(HostApi, AHostPicksEachPassFormAndTheComputeFrameMatchesTheFragmentOne) {
+    const auto has = [](const HostFrame& f, const std::string& pass) {
+        return std::find(f.passes.begin(), f.passes.end(), pass) != f.passes.end();
+    };
+    for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
+        const scene::Scene s = shipped(name);
+        const volshadow::Settings fragmentSettings = minmaxSettings();
+        volshadow::Settings computeSettings = fragmentSettings;
+        computeSettings.path = volshadow::PassForm::Compute;
+        volshadow::Settings mixedSettings = fragmentSettings;  // the tree's passes in compute
+        mixedSettings.passForms["tree"] = volshadow::PassForm::Compute;
+        const HostFrame fragment = renderThroughHost(context(), s, {"d32"}, fragmentSettings);
+        const HostFrame compute = renderThroughHost(context(), s, {"d32"}, computeSettings);
+        const HostFrame mixed = renderThroughHost(context(), s, {"d32"}, mixedSettings);
+        // The forms the host asked for ran: the tree in one dispatch or a pass a level.
+        EXPECT_TRUE(has(fragment, "minmax merge") && !has(fragment, "minmax tree")) << name;
+        EXPECT_TRUE(has(compute, "minmax tree") && !has(compute, "minmax merge")) << name;
+        EXPECT_TRUE(has(mixed, "minmax tree") && !has(mixed, "minmax merge")) << name;
+        for (const HostFrame* other : {&compute, &mixed}) {
+            EXPECT_EQ(countNonFinite(other->scatter), 0u) << name;
+            const ImageDiff diff = compareImages(other->scatter, fragment.scatter);
+            std::cout << name << (other == &compute ? ": compute" : ": tree in compute")
+                      << " vs fragment host scatter rel L1 " << diff.relativeL1 << " max "
+                      << diff.maxAbs << "\n";
+            // Measured: 3.6e-7 (colonnade, compute: the prefix sums); 0 elsewhere and for the tree.
+            EXPECT_LT(diff.relativeL1, boundFromMeasured(3.6e-7)) << name;
+            EXPECT_EQ(compareImages(other->transmittance, fragment.transmittance).maxAbs, 0.0)
+                << name;
+        }
+    }
+}
+
 TEST_F(HostApi, AShadowMapOfDistancesInVolshadowsLayoutAddsNoError) {
     for (const char* name : {"colonnade.gltf", "window_room.gltf", "canopy.gltf"}) {
         const scene::Scene s = shipped(name);
@@ -902,6 +938,21 @@ TEST_F(HostApi, BadFieldsAreRefusedByName) {
     });
     expectFieldError(context(), spot, "output.format",
                      [](In& in) { in.output.format = VK_FORMAT_D32_SFLOAT; });
+}
+
+TEST_F(HostApi, APassFormForAnUnknownPassOrTheTransferFormIsRefused) {
+    const scene::Scene spot = shipped("colonnade.gltf");
+    using In = volshadow::FrameInputs;
+    // The graph's pass name is not the --pass-form name.
+    expectFieldError(context(), spot, "settings.passForms", [](In& in) {
+        in.settings.method = volshadow::Method::Minmax;
+        in.settings.passForms["minmax scatter"] = volshadow::PassForm::Compute;
+    });
+    expectFieldError(context(), spot, "settings.passForms", [](In& in) {
+        in.settings.passForms["raymarch"] = volshadow::PassForm::Transfer;
+    });
+    expectFieldError(context(), spot, "settings.passForms",
+                     [](In& in) { in.settings.path = volshadow::PassForm::Transfer; });
 }
 
 TEST_F(HostApi, AMissingExtensionOrFeatureIsNamed) {

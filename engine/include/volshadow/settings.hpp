@@ -50,8 +50,13 @@ struct RaymarchSettings {
 
 struct Settings {
     Method method = Method::Minmax;
-    PassForm path = PassForm::Fragment;  ///< the form of every scattering pass
-    /// Per-pass overrides of `path`, by pass name ("rectify", "minmax scatter", ...).
+    /// The form of every scattering pass: Fragment (the DX9 profile) or Compute (storage
+    /// images, workgroups; docs/integration.md, "Fragment or compute, pass by pass").
+    PassForm path = PassForm::Fragment;
+    /// Per-pass overrides of `path`, as `volshadow render --pass-form NAME=FORM`: "raymarch",
+    /// or a min-max pass: "rectify", "tree", "prefix", "scatter", "epipole", "unshadowed"
+    /// (engine/passes/minmax/README.md). Another name, or PassForm::Transfer, is refused with
+    /// volshadow::Error naming settings.passForms.
     std::map<std::string, PassForm> passForms;
     RaymarchSettings raymarch;
     MinmaxSettings minmax;

@@ -14,7 +14,9 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "fg/frame_graph.hpp"
@@ -42,5 +44,18 @@ struct MinmaxForms {
     fg::PassForm operator[](MinmaxPass pass) const { return forms[static_cast<size_t>(pass)]; }
     fg::PassForm& operator[](MinmaxPass pass) { return forms[static_cast<size_t>(pass)]; }
 };
+
+/// The form of every pass that has two: the ray march's and each min-max pass's.
+struct PassForms {
+    fg::PassForm raymarch = fg::PassForm::Fragment;
+    MinmaxForms minmax = MinmaxForms::all(fg::PassForm::Fragment);
+};
+
+/// `path` for every pass, then `overrides` by name ("raymarch" or a kMinmaxPassNames entry:
+/// `--pass-form NAME=FORM`, volshadow::Settings::passForms). Throws vs::Error naming `field`
+/// ("passForms", "settings.passForms") for another name, or a form other than fragment or
+/// compute (in `path` too).
+PassForms passFormsOf(fg::PassForm path, const std::map<std::string, fg::PassForm>& overrides,
+                      std::string_view field);
 
 }  // namespace vs::passes
