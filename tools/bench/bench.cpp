@@ -1,5 +1,6 @@
 #include "bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -34,6 +35,26 @@ MethodTiming summarise(std::vector<vk::PassTime> passes) {
     }
     timing.passes = std::move(passes);
     return timing;
+}
+
+std::vector<vk::PassTime> medianOverRounds(const std::vector<std::vector<vk::PassTime>>& rounds) {
+    if (rounds.empty()) {
+        return {};
+    }
+    std::vector<vk::PassTime> out = rounds.front();
+    for (size_t i = 0; i < out.size(); ++i) {
+        std::vector<double> ms;
+        for (const std::vector<vk::PassTime>& round : rounds) {
+            if (round.size() != out.size() || round[i].name != out[i].name) {
+                fail("the timed rounds ran different passes ({} in the first)", out[i].name);
+            }
+            ms.push_back(round[i].ms);
+        }
+        std::sort(ms.begin(), ms.end());
+        const size_t n = ms.size();
+        out[i].ms = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    }
+    return out;
 }
 
 double relativeError(const FloatImage& image, const FloatImage& reference) {
@@ -163,15 +184,23 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.shadowSize = config.shadowSize;
     timed.aov = render::Aov::Final;
     timed.method = render::Method::Minmax;
+    std::vector<std::vector<std::vector<vk::PassTime>>> rounds(config.forms.size());
+    for (uint32_t round = 0; round < std::max(config.rounds, 1u); ++round) {
+        for (size_t i = 0; i < config.forms.size(); ++i) {
+            FormResult& form = result.minmax[i];
+            timed.path = form.form;
+            const render::FrameResult minmaxTimed =
+                minmaxRenderers[i]->render(timed, config.frames);
+            rounds[i].push_back(minmaxTimed.passes);
+            form.atTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
+            const MethodTiming t = summarise(minmaxTimed.passes);
+            log(fmt::format("{}: minmax ({}) {}x{} round {}: scatter {:.1f} ms, frame {:.1f} ms",
+                            result.name, toString(form.form), timed.width, timed.height, round,
+                            t.scatterMs, t.frameMs));
+        }
+    }
     for (size_t i = 0; i < config.forms.size(); ++i) {
-        FormResult& form = result.minmax[i];
-        timed.path = form.form;
-        const render::FrameResult minmaxTimed = minmaxRenderers[i]->render(timed, config.frames);
-        form.timing = summarise(minmaxTimed.passes);
-        form.atTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
-        log(fmt::format("{}: minmax ({}) {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
-                        toString(form.form), timed.width, timed.height, form.timing.scatterMs,
-                        form.timing.frameMs));
+        result.minmax[i].timing = summarise(medianOverRounds(rounds[i]));
     }
     timed.path = fg::PassForm::Fragment;
     timed.method = render::Method::Incremental;

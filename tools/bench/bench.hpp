@@ -37,6 +37,9 @@ struct BenchConfig {
     /// integration alone, and the timed frames use the map the error was measured with.
     uint32_t shadowSize = 1024;
     uint32_t frames = 5;  ///< timed frames after the warm-up; the median is reported
+    /// Rounds of the min-max forms' timed frames, the forms alternating in each, so that a
+    /// change of the machine's load falls on both; each pass's median over the rounds.
+    uint32_t rounds = 3;
     /// CPU threads of --method incremental.
     uint32_t cpuThreads = render::defaultCpuThreads();
     uint32_t minSteps = 8;
@@ -100,6 +103,10 @@ double secondsSince(std::chrono::steady_clock::time_point start);
 
 /// The frame and scattering ms of a frame's per-pass times (the passes kept).
 MethodTiming summarise(std::vector<vk::PassTime> passes);
+
+/// Each pass's median over `rounds` (the same passes in the same order in each; a round
+/// with other passes throws vs::Error).
+std::vector<vk::PassTime> medianOverRounds(const std::vector<std::vector<vk::PassTime>>& rounds);
 
 /// Relative L1 of `image` against `reference`; a NaN or infinity anywhere makes it +inf, which
 /// no error target accepts.

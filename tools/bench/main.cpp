@@ -34,6 +34,7 @@ struct Options {
     std::string size = "512x512";
     uint32_t shadowSize = 1024;
     uint32_t frames = 5;
+    uint32_t rounds = 3;
     uint32_t threads = vs::render::defaultCpuThreads();
     std::vector<std::string> only;
     std::vector<std::string> forms{"fragment", "compute"};
@@ -77,6 +78,10 @@ int run(const Options& o, const std::string& command) {
     info.config.timingSize = vs::bench::parseSize(o.size, "--size");
     info.config.shadowSize = o.shadowSize;
     info.config.frames = o.frames;
+    if (o.rounds == 0) {
+        vs::fail("--rounds 0: must be at least 1");
+    }
+    info.config.rounds = o.rounds;
     if (o.threads == 0 || o.threads > vs::minmax::kMaxCpuThreads) {
         vs::fail("--threads {}: must be between 1 and {}", o.threads, vs::minmax::kMaxCpuThreads);
     }
@@ -144,6 +149,10 @@ int parseAndRun(int argc, char** argv) {
                    "shadow map side (each cube face for a point light), errors and timings")
         ->capture_default_str();
     app.add_option("--frames", o.frames, "timed frames after the warm-up; the median is reported")
+        ->capture_default_str();
+    app.add_option("--rounds", o.rounds,
+                   "rounds of the min-max forms' timed frames, the forms alternating; each "
+                   "pass's median over the rounds")
         ->capture_default_str();
     app.add_option("--threads", o.threads, "CPU threads of incremental integration")
         ->capture_default_str();

@@ -172,10 +172,11 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
         c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
     const std::string forms = formNames(c);
     out += fmt::format(
-        "Min-max runs every pass in each form ({}) with its own renderer; the ray march's steps "
-        "at equal error reach the smallest of the forms' errors, and each form's ratio is the "
-        "march's time over that form's.\n\n",
-        forms);
+        "Min-max runs every pass in each form ({}) with its own renderer, timed in {} rounds "
+        "that alternate the forms (each pass's median over the rounds of the per-round "
+        "medians); the ray march's steps at equal error reach the smallest of the forms' "
+        "errors, and each form's ratio is the march's time over that form's.\n\n",
+        forms, c.rounds);
     out += fmt::format(
         "| scene | minmax error ({0}) | raymarch steps at equal error | raymarch error | minmax "
         "ms, scatter ({0}) | minmax ms, frame ({0}) | raymarch ms (scatter / frame) | ratio "
@@ -259,6 +260,7 @@ std::string jsonReport(const RunInfo& info, const std::vector<SceneResult>& resu
         {"timing_size", {c.timingSize.width, c.timingSize.height}},
         {"shadow_size", c.shadowSize},
         {"frames", c.frames},
+        {"rounds", c.rounds},
         {"forms", formNames(c)},
         {"cpu_threads", c.cpuThreads},
         {"statistic", "median after a warm-up frame"},
