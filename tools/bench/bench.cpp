@@ -38,21 +38,31 @@ MethodTiming summarise(std::vector<vk::PassTime> passes) {
 }
 
 std::vector<vk::PassTime> medianOverRounds(const std::vector<std::vector<vk::PassTime>>& rounds) {
-    if (rounds.empty()) {
-        return {};
+    // Every pass of every round, each round's order kept (a pass only the first round runs,
+    // the tables' upload, sits where it ran); a round without a pass counts it as 0 ms.
+    std::vector<vk::PassTime> out;
+    for (const std::vector<vk::PassTime>& round : rounds) {
+        auto insertAt = out.begin();
+        for (const vk::PassTime& pass : round) {
+            auto found = std::find_if(out.begin(), out.end(),
+                                      [&](const vk::PassTime& p) { return p.name == pass.name; });
+            if (found == out.end()) {
+                found = out.insert(insertAt, {pass.name, 0.0});
+            }
+            insertAt = found + 1;
+        }
     }
-    std::vector<vk::PassTime> out = rounds.front();
-    for (size_t i = 0; i < out.size(); ++i) {
+    for (vk::PassTime& pass : out) {
         std::vector<double> ms;
         for (const std::vector<vk::PassTime>& round : rounds) {
-            if (round.size() != out.size() || round[i].name != out[i].name) {
-                fail("the timed rounds ran different passes ({} in the first)", out[i].name);
-            }
-            ms.push_back(round[i].ms);
+            const auto found = std::find_if(round.begin(), round.end(), [&](const vk::PassTime& p) {
+                return p.name == pass.name;
+            });
+            ms.push_back(found == round.end() ? 0.0 : found->ms);
         }
         std::sort(ms.begin(), ms.end());
         const size_t n = ms.size();
-        out[i].ms = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+        pass.ms = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
     }
     return out;
 }

@@ -104,8 +104,8 @@ double secondsSince(std::chrono::steady_clock::time_point start);
 /// The frame and scattering ms of a frame's per-pass times (the passes kept).
 MethodTiming summarise(std::vector<vk::PassTime> passes);
 
-/// Each pass's median over `rounds` (the same passes in the same order in each; a round
-/// with other passes throws vs::Error).
+/// Each pass's median over `rounds`, every pass any round ran (0 ms in a round without it:
+/// the tables' upload runs in the first only).
 std::vector<vk::PassTime> medianOverRounds(const std::vector<std::vector<vk::PassTime>>& rounds);
 
 /// Relative L1 of `image` against `reference`; a NaN or infinity anywhere makes it +inf, which
