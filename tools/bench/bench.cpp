@@ -1,8 +1,10 @@
 #include "bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -35,6 +37,36 @@ MethodTiming summarise(std::vector<vk::PassTime> passes) {
     return timing;
 }
 
+std::vector<vk::PassTime> medianOverRounds(const std::vector<std::vector<vk::PassTime>>& rounds) {
+    // Every pass of every round, each round's order kept (a pass only the first round runs,
+    // the tables' upload, sits where it ran); a round without a pass counts it as 0 ms.
+    std::vector<vk::PassTime> out;
+    for (const std::vector<vk::PassTime>& round : rounds) {
+        auto insertAt = out.begin();
+        for (const vk::PassTime& pass : round) {
+            auto found = std::find_if(out.begin(), out.end(),
+                                      [&](const vk::PassTime& p) { return p.name == pass.name; });
+            if (found == out.end()) {
+                found = out.insert(insertAt, {pass.name, 0.0});
+            }
+            insertAt = found + 1;
+        }
+    }
+    for (vk::PassTime& pass : out) {
+        std::vector<double> ms;
+        for (const std::vector<vk::PassTime>& round : rounds) {
+            const auto found = std::find_if(round.begin(), round.end(), [&](const vk::PassTime& p) {
+                return p.name == pass.name;
+            });
+            ms.push_back(found == round.end() ? 0.0 : found->ms);
+        }
+        std::sort(ms.begin(), ms.end());
+        const size_t n = ms.size();
+        pass.ms = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    }
+    return out;
+}
+
 double relativeError(const FloatImage& image, const FloatImage& reference) {
     return compareImages(image, reference).relativeL1;
 }
@@ -57,11 +89,18 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     SceneResult result;
     result.name = file.stem().string();
     result.light = scene::toString(scene.light.type);
-    // Two renderers: a Renderer keeps the min-max frame state of its last min-max frame and
-    // builds min-max passes again for a later --method raymarch frame (renderer.cpp), so the
-    // ray march (and the CPU methods) get one that never renders min-max.
+    // A renderer per min-max form and one for the rest: a Renderer keeps the min-max frame
+    // state of its last min-max frame and builds min-max passes again for a later --method
+    // raymarch frame (renderer.cpp), so the ray march (and the CPU methods) get one that never
+    // renders min-max, and each form keeps its own state across its frames.
+    if (config.forms.empty()) {
+        fail("no min-max form to measure");
+    }
     render::Renderer marcher(context, scene);
-    render::Renderer minmaxRenderer(context, scene);
+    std::vector<std::unique_ptr<render::Renderer>> minmaxRenderers;
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        minmaxRenderers.push_back(std::make_unique<render::Renderer>(context, scene));
+    }
 
     render::RenderSettings errorSettings;
     errorSettings.width = config.errorSize.width;
@@ -78,14 +117,25 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
                     result.referenceSeconds));
 
     s.method = render::Method::Minmax;
-    const render::FrameResult minmaxFrame = minmaxRenderer.render(s);
-    result.minmaxError = relativeError(minmaxFrame.image, reference);
-    result.minmaxAtErrorSize = minmaxFrame.minmax.value_or(render::MinmaxReport{});
-    log(fmt::format("{}: minmax error {:.4g}", result.name, result.minmaxError));
-    if (!std::isfinite(result.minmaxError)) {
-        fail("{}: the min-max image has NaN or infinite samples (or the reference is black)",
-             result.name);
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        FormResult form;
+        form.form = config.forms[i];
+        s.path = form.form;
+        const render::FrameResult minmaxFrame = minmaxRenderers[i]->render(s);
+        form.error = relativeError(minmaxFrame.image, reference);
+        form.atErrorSize = minmaxFrame.minmax.value_or(render::MinmaxReport{});
+        log(fmt::format("{}: minmax ({}) error {:.4g}", result.name, toString(form.form),
+                        form.error));
+        if (!std::isfinite(form.error)) {
+            fail(
+                "{}: the min-max image ({} form) has NaN or infinite samples (or the reference "
+                "is black)",
+                result.name, toString(form.form));
+        }
+        result.minmaxError = i == 0 ? form.error : std::min(result.minmaxError, form.error);
+        result.minmax.push_back(form);
     }
+    s.path = fg::PassForm::Fragment;
 
     s.method = render::Method::Incremental;
     s.threads = config.cpuThreads;
@@ -144,11 +194,25 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.shadowSize = config.shadowSize;
     timed.aov = render::Aov::Final;
     timed.method = render::Method::Minmax;
-    const render::FrameResult minmaxTimed = minmaxRenderer.render(timed, config.frames);
-    result.minmax = summarise(minmaxTimed.passes);
-    result.minmaxAtTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
-    log(fmt::format("{}: minmax {}x{}: scatter {:.1f} ms, frame {:.1f} ms", result.name,
-                    timed.width, timed.height, result.minmax.scatterMs, result.minmax.frameMs));
+    std::vector<std::vector<std::vector<vk::PassTime>>> rounds(config.forms.size());
+    for (uint32_t round = 0; round < std::max(config.rounds, 1u); ++round) {
+        for (size_t i = 0; i < config.forms.size(); ++i) {
+            FormResult& form = result.minmax[i];
+            timed.path = form.form;
+            const render::FrameResult minmaxTimed =
+                minmaxRenderers[i]->render(timed, config.frames);
+            rounds[i].push_back(minmaxTimed.passes);
+            form.atTimingSize = minmaxTimed.minmax.value_or(render::MinmaxReport{});
+            const MethodTiming t = summarise(minmaxTimed.passes);
+            log(fmt::format("{}: minmax ({}) {}x{} round {}: scatter {:.1f} ms, frame {:.1f} ms",
+                            result.name, toString(form.form), timed.width, timed.height, round,
+                            t.scatterMs, t.frameMs));
+        }
+    }
+    for (size_t i = 0; i < config.forms.size(); ++i) {
+        result.minmax[i].timing = summarise(medianOverRounds(rounds[i]));
+    }
+    timed.path = fg::PassForm::Fragment;
     timed.method = render::Method::Incremental;
     timed.threads = config.cpuThreads;
     result.incremental =
