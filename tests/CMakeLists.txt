@@ -99,7 +99,9 @@ target_link_libraries(volshadow_gpu_tests PRIVATE
   volshadow_warnings)
 target_include_directories(volshadow_gpu_tests PRIVATE "${test_support_dir}")
 target_compile_definitions(volshadow_gpu_tests PRIVATE
-  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  VOLSHADOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  VOLSHADOW_HOUSE_SCENE="${VOLSHADOW_HOUSE_SCENE}")
+add_dependencies(volshadow_gpu_tests volshadow_house_scene)
 volshadow_gtests(volshadow_gpu_tests gpu volshadow_gpu_cases gpu 300 "${gpu_env}"
   SHARDS 2 SHARD_TIMEOUT 1800)
 

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "scene/draw_batches.hpp"
+
 namespace vs::passes {
 
 namespace {
@@ -30,12 +32,25 @@ GpuScene::GpuScene(vk::Context& context, const scene::Scene& scene) : scene_(sce
         vertices_ = uploadBuffer(context, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         indices_ = uploadBuffer(context, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         indexCount_ = static_cast<uint32_t>(scene.indices.size());
+        scene::DrawBatches batches = scene::batchByMaterial(scene);
+        batchedIndices_ = uploadBuffer(context, batches.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        batches_ = std::move(batches.draws);
     }
     for (const scene::Texture& texture : scene.textures) {
         textures_.push_back(uploadTexture(context, texture.width, texture.height, texture.rgba));
     }
     const std::array<float, 4> white{1.0f, 1.0f, 1.0f, 1.0f};
     white_ = uploadTexture(context, 1, 1, white);
+}
+
+VkBuffer GpuScene::indexBuffer(DrawBatching batching) const {
+    const std::unique_ptr<vk::Buffer>& buffer =
+        batching == DrawBatching::PerMaterial ? batchedIndices_ : indices_;
+    return buffer ? buffer->handle() : VK_NULL_HANDLE;
+}
+
+const std::vector<scene::DrawRange>& GpuScene::draws(DrawBatching batching) const {
+    return batching == DrawBatching::PerMaterial ? batches_ : scene_.draws;
 }
 
 VkImageView GpuScene::materialTexture(uint32_t material) const {

@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan_core.h>
 
+#include "passes/geometry_settings.hpp"
 #include "scene/scene.hpp"
 #include "vk/pipeline_library.hpp"
 
@@ -28,6 +29,8 @@ struct PassResources {
     VkImageView lightTexture = VK_NULL_HANDLE;
     /// Vertex, index and material data of the geometry passes; null where a host draws them.
     const GpuScene* geometry = nullptr;
+    /// How the geometry passes draw `geometry`.
+    GeometrySettings geometrySettings;
 };
 
 /// Which lighting.glsl variant a pass compiles against (shader file suffix).

@@ -7,6 +7,7 @@
 
 #include "fg/frame_graph.hpp"
 #include "minmax/minmax_settings.hpp"
+#include "passes/geometry_settings.hpp"
 #include "passes/minmax/minmax_forms.hpp"
 
 namespace vs::render {
@@ -50,6 +51,13 @@ struct RenderSettings {
     /// Tests: with --method minmax, also read back the shadow map and the min-max
     /// intermediates (FrameResult::intermediates), to compare the forms and the CPU twin.
     bool readIntermediates = false;
+    /// How the shadow-map and camera passes draw the scene ("--draw-batching",
+    /// "--depth-prepass").
+    passes::GeometrySettings geometry;
+    /// Benchmarks ("--depth-only-passes"): also run bare depth-only passes of the scene's
+    /// geometry from the camera ("depth-only camera") and from the light ("depth-only light"),
+    /// kept though nothing reads them, to measure the geometry passes against.
+    bool depthOnlyPasses = false;
 };
 
 /// The form of the ray march and of each min-max pass: `path`, overridden by `passForms`.

@@ -158,6 +158,7 @@ struct Renderer::Impl {
         const bool cpuMethod = runsOnCpu(settings.method);
         const effect::Effects effects = frameEffects(settings);
         resources.shadowed = effects.shadows;
+        resources.geometrySettings = settings.geometry;
         // The min-max state is kept for the next frame, but only a min-max frame reads it.
         minmaxFrame = false;
         const fg::Access& readable = fg::access::kTransferSrc;
@@ -200,6 +201,10 @@ struct Renderer::Impl {
         }
         const passes::CameraOutputs camera =
             passes::addCameraPass(graph, resources, w, h, shadowMap, cameraTargets);
+        if (settings.depthOnlyPasses && scene.hasGeometry()) {
+            (void)passes::addCameraDepthPass(graph, resources, "depth-only camera", w, h, true);
+            passes::addDepthOnlyLightPasses(graph, resources, projection, settings.shadowSize);
+        }
         if (cpuMethod) {
             return;
         }

@@ -353,6 +353,11 @@ ShaderWrites& ShaderWrites::uniformBuffer(std::string_view name, VkBuffer buffer
 }
 
 void ShaderWrites::bindAndPush(VkCommandBuffer cmd) {
+    pipeline_.bind(cmd);
+    push(cmd);
+}
+
+void ShaderWrites::push(VkCommandBuffer cmd) {
     for (const NamedBinding& binding : pipeline_.bindings()) {
         if (std::find(written_.begin(), written_.end(), binding.binding.binding) ==
             written_.end()) {
@@ -362,7 +367,6 @@ void ShaderWrites::bindAndPush(VkCommandBuffer cmd) {
                 pipeline_.name(), binding.name, binding.binding.binding);
         }
     }
-    pipeline_.bind(cmd);
     pipeline_.push(cmd, writes_);
 }
 

@@ -142,6 +142,8 @@ public:
                                 VkDeviceSize range);
     /// Binds the pipeline and pushes the writes.
     void bindAndPush(VkCommandBuffer cmd);
+    /// Pushes the writes to the pipeline bound already (a draw loop that binds it once).
+    void push(VkCommandBuffer cmd);
     /// bindAndPush, then runs the shader over `width` x `height` pixels: one full-screen
     /// triangle for a graphics pipeline (in the pass's render area), or the workgroups that
     /// cover them for a compute pipeline.

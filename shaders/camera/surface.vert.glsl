@@ -8,6 +8,8 @@ layout(location = 2) in vec2 uv;
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texcoord;
+// As in camera/depth_only.vert: the depth pre-pass's depths are this pass's, bit for bit.
+invariant gl_Position;
 
 void main() {
     worldPosition = position;

@@ -65,7 +65,8 @@ std::unique_ptr<vk::Image> rasterDepth(vk::Context& context, const passes::GpuSc
                     const VkBuffer vertices = scene.vertexBuffer();
                     const VkDeviceSize offset = 0;
                     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
-                    vkCmdBindIndexBuffer(cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+                    vkCmdBindIndexBuffer(cmd, scene.indexBuffer(passes::DrawBatching::PerNode), 0,
+                                         VK_INDEX_TYPE_UINT32);
                     vkCmdDrawIndexed(cmd, uint32_t(scene.scene().indices.size()), 1, 0, 0, 0);
                 };
             });

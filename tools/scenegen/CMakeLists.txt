@@ -4,11 +4,22 @@ if(NOT TARGET TinyGLTF::TinyGLTF)
 endif()
 
 add_executable(volshadow-scenegen
-  main.cpp mesh_builder.cpp gltf_writer.cpp textures.cpp scenes.cpp)
+  main.cpp mesh_builder.cpp gltf_writer.cpp textures.cpp scenes.cpp house.cpp)
 target_link_libraries(volshadow-scenegen PRIVATE TinyGLTF::TinyGLTF glm::glm volshadow_warnings)
 if(VOLSHADOW_TIDY_COMMAND)
   set_target_properties(volshadow-scenegen PROPERTIES CXX_CLANG_TIDY "${VOLSHADOW_TIDY_COMMAND}")
 endif()
+
+# The procedural house (house.hpp): a real-model workload, generated into the build tree (it is
+# not shipped). The GPU tests and tools/bench/geometry_passes.py read it.
+set(VOLSHADOW_HOUSE_SCENE "${PROJECT_BINARY_DIR}/generated/house.gltf")
+add_custom_command(OUTPUT "${VOLSHADOW_HOUSE_SCENE}"
+  COMMAND volshadow-scenegen --house "${PROJECT_BINARY_DIR}/generated"
+  DEPENDS volshadow-scenegen
+  COMMENT "volshadow-scenegen --house: generated/house.gltf"
+  VERBATIM)
+add_custom_target(volshadow_house_scene ALL DEPENDS "${VOLSHADOW_HOUSE_SCENE}")
+set(VOLSHADOW_HOUSE_SCENE "${VOLSHADOW_HOUSE_SCENE}" PARENT_SCOPE)
 
 # The scene tests. The top-level CMakeLists calls enable_testing() after add_subdirectory(tools),
 # and CTest drops tests added in a directory that was processed before that call, silently.

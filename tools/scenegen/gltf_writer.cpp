@@ -238,31 +238,41 @@ std::string toGltf(const SceneDesc& scene) {
     }
 
     BufferPacker packer(model);
-    for (const SurfaceDesc& s : scene.surfaces) {
+    std::vector<int> materialOfSurface(scene.surfaces.size(), -1);
+    for (size_t index = 0; index < scene.surfaces.size(); ++index) {
+        const SurfaceDesc& s = scene.surfaces[index];
         if (s.mesh.empty()) {
             continue;
         }
-        tinygltf::Material material;
-        material.name = s.name;
-        material.pbrMetallicRoughness.baseColorFactor = {s.baseColor.r, s.baseColor.g,
-                                                         s.baseColor.b, s.baseColor.a};
-        // Diffuse only: volshadow shades Lambertian surfaces, and these values make other
-        // viewers agree with it.
-        material.pbrMetallicRoughness.metallicFactor = 0.0;
-        material.pbrMetallicRoughness.roughnessFactor = 1.0;
-        if (s.baseColorTexture) {
-            material.pbrMetallicRoughness.baseColorTexture.index =
-                static_cast<int>(*s.baseColorTexture);
+        if (s.sharedMaterial) {
+            if (*s.sharedMaterial >= index || materialOfSurface[*s.sharedMaterial] < 0) {
+                throw std::runtime_error(s.name + ": sharedMaterial names no earlier surface");
+            }
+            materialOfSurface[index] = materialOfSurface[*s.sharedMaterial];
+        } else {
+            tinygltf::Material material;
+            material.name = s.name;
+            material.pbrMetallicRoughness.baseColorFactor = {s.baseColor.r, s.baseColor.g,
+                                                             s.baseColor.b, s.baseColor.a};
+            // Diffuse only: volshadow shades Lambertian surfaces, and these values make other
+            // viewers agree with it.
+            material.pbrMetallicRoughness.metallicFactor = 0.0;
+            material.pbrMetallicRoughness.roughnessFactor = 1.0;
+            if (s.baseColorTexture) {
+                material.pbrMetallicRoughness.baseColorTexture.index =
+                    static_cast<int>(*s.baseColorTexture);
+            }
+            material.doubleSided = s.doubleSided;
+            model.materials.push_back(material);
+            materialOfSurface[index] = static_cast<int>(model.materials.size() - 1);
         }
-        material.doubleSided = s.doubleSided;
-        model.materials.push_back(material);
 
         tinygltf::Primitive primitive;
         primitive.mode = TINYGLTF_MODE_TRIANGLES;
-        primitive.material = static_cast<int>(model.materials.size() - 1);
+        primitive.material = materialOfSurface[index];
         primitive.attributes["POSITION"] = packer.addFloatAccessor(s.mesh.positions(), true);
         primitive.attributes["NORMAL"] = packer.addFloatAccessor(s.mesh.normals(), false);
-        if (s.baseColorTexture) {
+        if (scene.surfaces[s.sharedMaterial.value_or(index)].baseColorTexture) {
             primitive.attributes["TEXCOORD_0"] = packer.addFloatAccessor(s.mesh.uvs(), false);
         }
         primitive.indices = packer.addIndexAccessor(s.mesh.indices(), s.mesh.positions().size());

@@ -1,6 +1,8 @@
 // volshadow-scenegen OUTDIR: writes every shipped scene (scenes/*.gltf) into OUTDIR.
 // The output is a pure function of this program's source, so the test
 // scenes.generator_output_is_current can compare it byte for byte with the committed files.
+// volshadow-scenegen --house OUTDIR: writes only OUTDIR/house.gltf (house.hpp), a real-model
+// workload that is not shipped (it is far over the shipped scenes' size budget).
 
 #include <cstdio>
 #include <exception>
@@ -9,6 +11,7 @@
 #include <string>
 
 #include "gltf_writer.hpp"
+#include "house.hpp"
 #include "scenes.hpp"
 
 namespace {
@@ -28,13 +31,29 @@ void writeFile(const std::filesystem::path& path, const std::string& bytes) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: %s OUTDIR\n", argc > 0 ? argv[0] : "volshadow-scenegen");
+    const bool house = argc == 3 && std::string(argv[1]) == "--house";
+    if (argc != 2 && !house) {
+        std::fprintf(stderr, "usage: %s [--house] OUTDIR\n",
+                     argc > 0 ? argv[0] : "volshadow-scenegen");
         return 2;
     }
     try {
-        const std::filesystem::path outDir = argv[1];
+        const std::filesystem::path outDir = argv[house ? 2 : 1];
         std::filesystem::create_directories(outDir);
+        if (house) {
+            const vs::scenegen::SceneDesc scene = vs::scenegen::makeHouse();
+            const std::string text = vs::scenegen::toGltf(scene);
+            writeFile(outDir / scene.fileName, text);
+            size_t triangles = 0;
+            size_t nodes = 0;
+            for (const vs::scenegen::SurfaceDesc& s : scene.surfaces) {
+                triangles += s.mesh.indices().size() / 3;
+                nodes += s.mesh.empty() ? 0 : 1;
+            }
+            std::printf("%s: %zu bytes, %zu mesh nodes, %zu triangles\n",
+                        (outDir / scene.fileName).string().c_str(), text.size(), nodes, triangles);
+            return 0;
+        }
         for (const vs::scenegen::SceneDesc& scene : vs::scenegen::makeAllScenes()) {
             const std::string text = vs::scenegen::toGltf(scene);
             if (text.size() > kMaxSceneBytes) {

@@ -58,6 +58,10 @@ struct SurfaceDesc {
     glm::dvec4 baseColor{1.0};
     std::optional<uint32_t> baseColorTexture;  ///< index into SceneDesc::textures
     bool doubleSided = false;
+    /// Index of an earlier surface whose material this one shares (its own baseColor,
+    /// texture and doubleSided are then unused): many nodes of one material, as an IFC or
+    /// CAD export writes them. Unset: the surface gets a material of its own.
+    std::optional<uint32_t> sharedMaterial;
     MeshBuilder mesh;
 };
 

@@ -117,6 +117,25 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
                      "shadow map and one min-max pass; sigma_s 0: no scattering pass), to "
                      "compare with; docs/architecture.md");
     command
+        .add_option("--draw-batching", o.drawBatching,
+                    "how the camera pass draws the scene: material (one draw per material, "
+                    "descriptors pushed when the material changes) or node (one draw and one "
+                    "push per glTF primitive, as loaded), to compare; docs/results.md, "
+                    "\"Geometry passes on a real model\"")
+        ->check(CLI::IsMember({"material", "node"}))
+        ->capture_default_str();
+    command
+        .add_option("--depth-prepass", o.depthPrepass,
+                    "on: the camera pass shades only each pixel's nearest surface, after a "
+                    "depth-only pre-pass (\"camera depth\")")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    command.add_flag("--depth-only-passes", o.settings.depthOnlyPasses,
+                     "also run bare depth-only passes of the geometry from the camera "
+                     "(\"depth-only camera\") and from the light (\"depth-only light\"), which "
+                     "--timings reports: what the camera and shadow-map passes cost over "
+                     "rasterising alone (tools/bench/geometry_passes.py)");
+    command
         .add_option("--aov", o.aov,
                     "what to write: final (surface * transmittance + scattering), scatter "
                     "(in-scattered radiance alone) or transmittance (exp(-sigma_t d))")
@@ -267,6 +286,9 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
                                        : render::Aov::Final;
     s.referenceExact = o.referenceVisibility == "exact";
     s.cullEffects = !o.noEffectCulling;
+    s.geometry.batching = o.drawBatching == "node" ? passes::DrawBatching::PerNode
+                                                   : passes::DrawBatching::PerMaterial;
+    s.geometry.depthPrepass = o.depthPrepass == "on";
     // The preset fills what the command line left alone.
     render::QualitySettings preset =
         render::qualitySettings(s.method, *render::qualityNamed(o.quality));

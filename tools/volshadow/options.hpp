@@ -34,9 +34,11 @@ struct CommonOptions {
         cameraPosition, cameraTarget;
     std::optional<double> g, spotInner, spotOuter, yfov, znear, zfar;
     bool noMedium = false;
-    bool noEffectCulling = false;        ///< --no-effect-culling: RenderSettings::cullEffects false
-    std::string light;                   ///< --light point|spot|directional; empty: none
-    std::optional<uint32_t> lightIndex;  ///< --light-index
+    bool noEffectCulling = false;  ///< --no-effect-culling: RenderSettings::cullEffects false
+    std::string drawBatching = "material";  ///< --draw-batching material|node
+    std::string depthPrepass = "off";       ///< --depth-prepass on|off
+    std::string light;                      ///< --light point|spot|directional; empty: none
+    std::optional<uint32_t> lightIndex;     ///< --light-index
     /// The command the flags were added to: resolveSettings asks it which flags were given,
     /// since a flag given explicitly wins over the --quality preset.
     CLI::App* command = nullptr;

@@ -1,7 +1,10 @@
 #pragma once
 // Camera pass (fragment form): rasterises the scene from the camera; writes diffuse surface
 // radiance (lit through the shadow map) and the eye-to-surface distance (0 where the ray
-// meets no surface).
+// meets no surface). It draws the scene one material at a time (GeometrySettings::batching),
+// after a depth-only pre-pass where GeometrySettings::depthPrepass asks for one.
+
+#include <string>
 
 #include "fg/frame_graph.hpp"
 #include "passes/pass_resources.hpp"
@@ -18,5 +21,12 @@ struct CameraOutputs {
 CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resources, uint32_t width,
                             uint32_t height, fg::ImageHandle shadowMap,
                             const CameraOutputs& targets = {});
+
+/// A depth-only pass of the camera pass's geometry (D32, cleared to 1), named `name`: the
+/// camera pass's pre-pass ("camera depth"), or, with `keep` (kept though nothing reads it),
+/// the bare depth-only pass the camera pass is measured against.
+fg::ImageHandle addCameraDepthPass(fg::FrameGraph& graph, const PassResources& resources,
+                                   const std::string& name, uint32_t width, uint32_t height,
+                                   bool keep);
 
 }  // namespace vs::passes

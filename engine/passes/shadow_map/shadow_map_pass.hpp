@@ -18,4 +18,10 @@ fg::ImageHandle addShadowMapPasses(fg::FrameGraph& graph, const PassResources& r
                                    const scene::LightProjection& projection, uint32_t size,
                                    fg::ImageHandle target = {});
 
+/// The shadow-map passes' geometry from the light, depth alone (no fragment output), one pass
+/// per face ("depth-only light"), kept though nothing reads them: what the shadow-map pass is
+/// measured against (RenderSettings::depthOnlyPasses, docs/results.md).
+void addDepthOnlyLightPasses(fg::FrameGraph& graph, const PassResources& resources,
+                             const scene::LightProjection& projection, uint32_t size);
+
 }  // namespace vs::passes
