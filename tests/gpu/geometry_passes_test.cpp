@@ -72,6 +72,10 @@ struct SceneCase {
     scene::Scene (*load)();
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
 class GeometryPasses : public GpuTest, public ::testing::WithParamInterface<SceneCase> {};
 
 TEST_P(GeometryPasses, BatchedAndPrepassedCameraPassesGiveThePerNodeImage) {

@@ -9,7 +9,9 @@ per pass, the median frame), all with --depth-only-passes, which adds bare depth
 the same geometry from the camera and from the light. Prints a Markdown table of the medians
 of the rounds: the shadow-map pass (faces summed) against the bare depth-only pass from the
 light, and the camera pass in each form against the bare depth-only pass from the camera. All
-rows come from one run on one device, side by side.
+rows come from one run on one device, side by side. The frame (every pass, the depth-only ones
+included) is the check on the per-pass split, which lavapipe's timestamps blur between
+neighbouring passes.
 
 The scattering pass is a 16-step ray march at a fixed 1024 shadow map: the geometry passes do
 not depend on the method, and a cheap frame keeps the run short.
@@ -40,7 +42,7 @@ COMMON = ["--method", "raymarch", "--steps", "16", "--shadow-size", "1024",
 def times(data):
     """GPU ms of the geometry passes of one timed render, by role."""
     out = {"shadow": 0.0, "light depth": 0.0, "camera": 0.0, "prepass": 0.0,
-           "camera depth": 0.0}
+           "camera depth": 0.0, "frame": data["total_ms"]}
     for p in data["passes"]:
         name = p["name"]
         if name.startswith("shadow-map"):
@@ -64,12 +66,15 @@ def main():
     parser.add_argument("--size", default="512x512")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--only-house", action="store_true")
     args = parser.parse_args()
 
-    scenes = ([args.house] if args.house else []) + [args.scenes / s for s in SCENES]
+    scenes = ([args.house] if args.house else []) + (
+        [] if args.only_house else [args.scenes / s for s in SCENES])
     print("| scene | shadow map | depth-only, light | camera per node | camera per material "
-          "| camera per material after pre-pass (pre-pass + camera) | depth-only, camera |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+          "| camera per material after pre-pass (pre-pass + camera) | depth-only, camera "
+          "| frame per node / per material / after pre-pass |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     with tempfile.TemporaryDirectory() as tmp:
         for scene in scenes:
             runs = {form: [] for form in FORMS}
@@ -89,7 +94,9 @@ def main():
             shaded = med("prepass", "camera")
             print(f"| {scene.name} | {shadow:.1f} | {light:.1f} | {med('node', 'camera'):.1f} "
                   f"| {med('material', 'camera'):.1f} "
-                  f"| {prepass + shaded:.1f} ({prepass:.1f} + {shaded:.1f}) | {depth:.1f} |",
+                  f"| {prepass + shaded:.1f} ({prepass:.1f} + {shaded:.1f}) | {depth:.1f} "
+                  f"| {med('node', 'frame'):.1f} / {med('material', 'frame'):.1f} "
+                  f"/ {med('prepass', 'frame'):.1f} |",
                   flush=True)
     return 0
 
