@@ -11,9 +11,11 @@ enum class DrawBatching {
 
 struct GeometrySettings {
     DrawBatching batching = DrawBatching::PerMaterial;
-    /// The camera pass first fills its depth buffer in a depth-only pass, then shades each
-    /// pixel's nearest surface alone (depth test LESS_OR_EQUAL, no depth write).
-    bool depthPrepass = false;
+    /// The camera pass first fills its depth buffer in a depth-only pass ("camera depth"),
+    /// then shades each pixel's nearest surface alone (depth test LESS_OR_EQUAL, no depth
+    /// write). On by default: 15% off the camera pass and 17% off the frame on the house,
+    /// no slower beyond noise on the shipped scenes (docs/results.md).
+    bool depthPrepass = true;
 };
 
 const char* toString(DrawBatching batching);

@@ -82,10 +82,11 @@ TEST_P(GeometryPasses, BatchedAndPrepassedCameraPassesGiveThePerNodeImage) {
     const scene::Scene s = GetParam().load();
     ASSERT_TRUE(s.medium);
     render::Renderer renderer(context(), s);
-    const Frame perNode = renderFrame(renderer, {.batching = passes::DrawBatching::PerNode});
+    const Frame perNode =
+        renderFrame(renderer, {.batching = passes::DrawBatching::PerNode, .depthPrepass = false});
     ASSERT_EQ(countNonFinite(perNode.image), 0u);
-    const Frame perMaterial =
-        renderFrame(renderer, {.batching = passes::DrawBatching::PerMaterial});
+    const Frame perMaterial = renderFrame(
+        renderer, {.batching = passes::DrawBatching::PerMaterial, .depthPrepass = false});
     const Frame prepass = renderFrame(
         renderer, {.batching = passes::DrawBatching::PerMaterial, .depthPrepass = true});
     EXPECT_FALSE(has(perMaterial, "camera depth"));

@@ -127,7 +127,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
     command
         .add_option("--depth-prepass", o.depthPrepass,
                     "on: the camera pass shades only each pixel's nearest surface, after a "
-                    "depth-only pre-pass (\"camera depth\")")
+                    "depth-only pre-pass (\"camera depth\"); off: it shades every fragment "
+                    "that passes the depth test as it is drawn, to compare")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
     command.add_flag("--depth-only-passes", o.settings.depthOnlyPasses,

@@ -36,7 +36,7 @@ struct CommonOptions {
     bool noMedium = false;
     bool noEffectCulling = false;  ///< --no-effect-culling: RenderSettings::cullEffects false
     std::string drawBatching = "material";  ///< --draw-batching material|node
-    std::string depthPrepass = "off";       ///< --depth-prepass on|off
+    std::string depthPrepass = "on";        ///< --depth-prepass on|off
     std::string light;                      ///< --light point|spot|directional; empty: none
     std::optional<uint32_t> lightIndex;     ///< --light-index
     /// The command the flags were added to: resolveSettings asks it which flags were given,
