@@ -4,8 +4,10 @@
 #include "common/lighting.glsl"
 
 layout(set = 0, binding = 3) uniform sampler2D baseColorTexture;
-layout(push_constant) uniform Material {
-    vec4 baseColor;
+#include "common/fields.glsl"
+#include "camera/material_params.glsl.h"
+layout(push_constant) uniform MaterialParams {
+    VS_MATERIAL_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } material;
 
 layout(location = 0) in vec3 worldPosition;

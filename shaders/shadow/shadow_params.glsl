@@ -1,5 +1,5 @@
+#include "common/fields.glsl"
+#include "shadow/shadow_params.glsl.h"
 layout(push_constant) uniform ShadowParams {
-    mat4 viewProjection;
-    vec4 origin;   // xyz: light position or directional start plane; w unused
-    vec4 forward;  // xyz: direction light travels; w = 1 for a directional map
+    VS_SHADOW_PARAMS(VS_FIELD, VS_FIELD_ARRAY)
 } shadow;

@@ -12,8 +12,8 @@
 set -euo pipefail
 cd "$1"
 
-# Owned by another change in progress (camera and shadow-map passes); remove once converted.
-exempt='^(shaders/camera/|shaders/shadow/|engine/passes/camera/|engine/passes/shadow_map/|tools/host_stand_in/)'
+# Nothing is exempt (the pattern matches no file); kept for a change in progress.
+exempt='^(__none__)'
 
 status=0
 

@@ -4,22 +4,12 @@
 
 #include "fg/frame_graph.hpp"
 #include "fg/vulkan_backend.hpp"
+#include "passes/shadow_map/shadow_params.hpp"
 #include "scene/scene.hpp"
 #include "vk/pipeline.hpp"
 #include "vk/pipeline_library.hpp"
 
 namespace vs::host_stand_in {
-
-namespace {
-
-// shaders/shadow/shadow_params.glsl: the shadow-map vertex shader projects with this matrix.
-struct ShadowParams {
-    glm::mat4 viewProjection;
-    glm::vec4 origin;
-    glm::vec4 forward;
-};
-
-}  // namespace
 
 vk::Access hostDepthReadable() {
     return {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -45,7 +35,9 @@ std::unique_ptr<vk::Image> rasterDepth(vk::Context& context, const passes::GpuSc
             fmt::format("host raster {}", layer), fg::PassForm::Fragment,
             [&](fg::PassBuilder& b) -> fg::ExecuteFn {
                 depth = b.writeDepth(depth, fg::LoadOp::Clear, reversed ? 0.0f : 1.0f, layer);
-                const ShadowParams params{viewProjections[layer], glm::vec4(0.0f), glm::vec4(0.0f)};
+                // The shadow-map vertex shader projects with the matrix alone.
+                const passes::ShadowParams params{viewProjections[layer], glm::vec4(0.0f),
+                                                  glm::vec4(0.0f)};
                 return [&pipelines, &scene, params, format, reversed](fg::PassContext& ctx) {
                     const vk::Pipeline& pipeline = pipelines.graphics(
                         {.vertexShader = "shadow/shadow_map.vert",
@@ -58,7 +50,7 @@ std::unique_ptr<vk::Image> rasterDepth(vk::Context& context, const passes::GpuSc
                          .depthWrite = true,
                          .depthCompare = reversed ? VK_COMPARE_OP_GREATER_OR_EQUAL
                                                   : VK_COMPARE_OP_LESS_OR_EQUAL,
-                         .pushConstantBytes = sizeof(ShadowParams)});
+                         .pushConstantBytes = sizeof(passes::ShadowParams)});
                     VkCommandBuffer cmd = ctx.commandBuffer();
                     pipeline.bind(cmd);
                     pipeline.pushConstants(cmd, params);

@@ -4,8 +4,20 @@
 
 #include "passes/gpu_scene.hpp"
 #include "vk/pipeline.hpp"
+#include "vk/std140_fields.hpp"
+
+#include "../../../shaders/camera/material_params.glsl.h"
 
 namespace vs::passes {
+
+namespace {
+
+// The fields: shaders/camera/material_params.glsl.h.
+struct MaterialParams {
+    VS_STD140_FIELDS(VS_MATERIAL_PARAMS)
+};
+
+}  // namespace
 
 namespace {
 
@@ -141,7 +153,9 @@ CameraOutputs addCameraPass(fg::FrameGraph& graph, const PassResources& resource
                     writes.sampled("baseColorTexture", gpu.materialTexture(draw.material),
                                    resources.linear);
                     writes.push(cmd);
-                    pipeline.pushConstants(cmd, scene.materials.at(draw.material).baseColor);
+                    pipeline.pushConstants(
+                        cmd,
+                        MaterialParams{.baseColor = scene.materials.at(draw.material).baseColor});
                     bound = draw.material;
                 }
                 vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, 0, 0);

@@ -5,17 +5,11 @@
 #include <fmt/format.h>
 
 #include "passes/gpu_scene.hpp"
+#include "passes/shadow_map/shadow_params.hpp"
 
 namespace vs::passes {
 
 namespace {
-
-// Mirrors shaders/shadow/shadow_params.glsl.
-struct ShadowParams {
-    glm::mat4 viewProjection;
-    glm::vec4 origin;
-    glm::vec4 forward;
-};
 
 constexpr std::array<const char*, 6> kFaceNames{"+x", "-x", "+y", "-y", "+z", "-z"};
 
