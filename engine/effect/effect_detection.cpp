@@ -107,10 +107,7 @@ std::vector<glm::dvec3> occluderHullPoints(const scene::Scene& scene, double asp
         nearest = std::min(nearest, glm::dot(p, towardsLight));
     }
     double farthest = nearest;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 p((corner & 1) != 0 ? scene.bounds.max.x : scene.bounds.min.x,
-                           (corner & 2) != 0 ? scene.bounds.max.y : scene.bounds.min.y,
-                           (corner & 4) != 0 ? scene.bounds.max.z : scene.bounds.min.z);
+    for (const glm::dvec3& p : scene::corners(scene.bounds)) {
         farthest = std::max(farthest, glm::dot(p, towardsLight));
     }
     const double sweep = farthest - nearest + 1.0;

@@ -143,10 +143,7 @@ double lightRaysMeetingTheBounds(const EpipolarSetup& s, const scene::Bounds& bo
         return none;
     }
     double largest = 0.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 p((corner & 1) != 0 ? bounds.max.x : bounds.min.x,
-                           (corner & 2) != 0 ? bounds.max.y : bounds.min.y,
-                           (corner & 4) != 0 ? bounds.max.z : bounds.min.z);
+    for (const glm::dvec3& p : scene::corners(bounds)) {
         largest = std::max(
             largest, s.directional ? glm::length(glm::cross(p - s.eye, s.l))
                                    : angleBetween(s.eye - s.lightPosition, p - s.lightPosition));

@@ -35,10 +35,7 @@ glm::mat4 perspective(const glm::dvec3& s, const glm::dvec3& t, const glm::dvec3
 
 double farthestCorner(const Bounds& bounds, const glm::dvec3& from) {
     double best = 0.0;
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec3 corner((i & 1) ? bounds.max.x : bounds.min.x,
-                                (i & 2) ? bounds.max.y : bounds.min.y,
-                                (i & 4) ? bounds.max.z : bounds.min.z);
+    for (const glm::dvec3& corner : corners(bounds)) {
         best = std::max(best, glm::length(corner - from));
     }
     return best;

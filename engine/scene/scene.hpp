@@ -3,6 +3,7 @@
 // optional homogeneous medium, and diffuse triangle geometry flattened into world space.
 // Loaded from glTF 2.0 (scene/gltf_loader.hpp); see docs/scenes.md for the conventions.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -94,11 +95,8 @@ struct Sphere {
 /// size to work with.
 Sphere boundingSphere(const Bounds& bounds);
 
-/// How far along origin + t dir (t in [0, tMax]) the ray stays in reach of the box: the largest
-/// t at which it is still inside, or 0 when it never enters (or the bounds are empty). A slab
-/// test; a zero component of dir is an infinite slope, not a NaN.
-double distanceInside(const Bounds& bounds, const glm::dvec3& origin, const glm::dvec3& dir,
-                      double tMax);
+/// The box's eight corners; corner i takes max in axis a where bit a of i is set.
+std::array<glm::dvec3, 8> corners(const Bounds& bounds);
 
 struct Scene {
     std::string source;  ///< file it came from, for messages

@@ -21,17 +21,13 @@
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "render/renderer.hpp"
+#include "support/frame_passes.hpp"
 #include "support/measured_bound.hpp"
 #include "support/shipped_scenes.hpp"
 #include "support/test_scenes.hpp"
 
 namespace vs::test {
 namespace {
-
-struct Frame {
-    FloatImage image;
-    std::vector<std::string> passes;
-};
 
 Frame renderFrame(render::Renderer& renderer, render::Method method, render::Aov aov, bool cull) {
     render::RenderSettings s;
@@ -40,17 +36,7 @@ Frame renderFrame(render::Renderer& renderer, render::Method method, render::Aov
     s.method = method;
     s.aov = aov;
     s.cullEffects = cull;
-    render::FrameResult result = renderer.render(s);
-    Frame frame{std::move(result.image), {}};
-    for (const vk::PassTime& pass : result.passes) {
-        frame.passes.push_back(pass.name);
-    }
-    return frame;
-}
-
-bool has(const Frame& frame, const std::string& prefix) {
-    return std::any_of(frame.passes.begin(), frame.passes.end(),
-                       [&](const std::string& name) { return name.rfind(prefix, 0) == 0; });
+    return frameOf(renderer.render(s));
 }
 
 std::string list(const Frame& frame) {
@@ -91,17 +77,17 @@ TEST_P(UnshadowedMinmax, OnePassGivesTheWalksImage) {
     render::Renderer renderer(context(), scene);
     const Frame culled = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, true);
     const Frame full = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, false);
-    EXPECT_TRUE(has(culled, "minmax unshadowed scatter")) << list(culled);
+    EXPECT_TRUE(hasPass(culled, "minmax unshadowed scatter")) << list(culled);
     for (const char* gone :
          {"shadow-map", "minmax level", "minmax merge", "minmax scatter", "epipole march"}) {
-        EXPECT_FALSE(has(culled, gone)) << gone << ":" << list(culled);
+        EXPECT_FALSE(hasPass(culled, gone)) << gone << ":" << list(culled);
     }
     // A spot light keeps the rectification of its falloff T and T's per-row sums.
     const bool spot = GetParam().light == scene::LightType::Spot;
-    EXPECT_EQ(has(culled, "rectify"), spot) << list(culled);
-    EXPECT_EQ(has(culled, "prefix init"), spot) << list(culled);
-    EXPECT_TRUE(has(full, "shadow-map") && has(full, "minmax level 1") &&
-                has(full, "minmax scatter") && has(full, "epipole march"))
+    EXPECT_EQ(hasPass(culled, "rectify"), spot) << list(culled);
+    EXPECT_EQ(hasPass(culled, "prefix init"), spot) << list(culled);
+    EXPECT_TRUE(hasPass(full, "shadow-map") && hasPass(full, "minmax level 1") &&
+                hasPass(full, "minmax scatter") && hasPass(full, "epipole march"))
         << list(full);
     expectSameImage(culled, full, boundFromMeasured(GetParam().l1),
                     boundFromMeasured(GetParam().max));
@@ -123,7 +109,7 @@ TEST_F(EffectCulling, WithoutGeometryMinmaxIsOnePass) {
     std::erase(volumetric, std::string("camera"));
     std::erase(volumetric, std::string("upload svd tables"));
     EXPECT_EQ(volumetric, std::vector<std::string>{"minmax unshadowed scatter"}) << list(culled);
-    EXPECT_TRUE(has(full, "rectify") && has(full, "minmax level 1")) << list(full);
+    EXPECT_TRUE(hasPass(full, "rectify") && hasPass(full, "minmax level 1")) << list(full);
     expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
 }
 
@@ -133,9 +119,9 @@ TEST_F(EffectCulling, UnshadowedRayMarchDrawsNoShadowMap) {
     const Frame culled =
         renderFrame(renderer, render::Method::Raymarch, render::Aov::Scatter, true);
     const Frame full = renderFrame(renderer, render::Method::Raymarch, render::Aov::Scatter, false);
-    EXPECT_FALSE(has(culled, "shadow-map")) << list(culled);
-    EXPECT_TRUE(has(culled, "raymarch")) << list(culled);
-    EXPECT_TRUE(has(full, "shadow-map")) << list(full);
+    EXPECT_FALSE(hasPass(culled, "shadow-map")) << list(culled);
+    EXPECT_TRUE(hasPass(culled, "raymarch")) << list(culled);
+    EXPECT_TRUE(hasPass(full, "shadow-map")) << list(full);
     expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
 }
 
@@ -148,12 +134,13 @@ TEST_F(EffectCulling, AMediumThatOnlyAbsorbsHasNoScatteringPass) {
         const Frame culled = renderFrame(renderer, method, render::Aov::Final, true);
         const Frame full = renderFrame(renderer, method, render::Aov::Final, false);
         for (const char* gone : {"rectify", "minmax", "raymarch", "upload svd tables"}) {
-            EXPECT_FALSE(has(culled, gone)) << gone << ":" << list(culled);
+            EXPECT_FALSE(hasPass(culled, gone)) << gone << ":" << list(culled);
         }
         // The surfaces keep their shadows and the transmittance.
-        EXPECT_TRUE(has(culled, "shadow-map") && has(culled, "camera") && has(culled, "composite"))
+        EXPECT_TRUE(hasPass(culled, "shadow-map") && hasPass(culled, "camera") &&
+                    hasPass(culled, "composite"))
             << list(culled);
-        EXPECT_TRUE(has(full, method == render::Method::Minmax ? "minmax scatter" : "raymarch"))
+        EXPECT_TRUE(hasPass(full, method == render::Method::Minmax ? "minmax scatter" : "raymarch"))
             << list(full);
         expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
         // The scatter AOV is black without a pass.
@@ -173,7 +160,7 @@ TEST_F(EffectCulling, WithoutAMediumNoVolumetricPass) {
     const Frame full = renderFrame(renderer, render::Method::Minmax, render::Aov::Final, false);
     EXPECT_EQ(culled.passes, full.passes) << "no medium: the same graph either way";
     for (const char* gone : {"rectify", "minmax", "raymarch", "epipole march"}) {
-        EXPECT_FALSE(has(culled, gone)) << gone << ":" << list(culled);
+        EXPECT_FALSE(hasPass(culled, gone)) << gone << ":" << list(culled);
     }
     expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
 }
@@ -183,9 +170,9 @@ TEST_F(EffectCulling, TheEpipoleOffScreenNeedsNoMarch) {
     render::Renderer renderer(context(), scene);
     const Frame culled = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, true);
     const Frame full = renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, false);
-    EXPECT_FALSE(has(culled, "epipole march")) << list(culled);
-    EXPECT_TRUE(has(full, "epipole march")) << list(full);
-    EXPECT_TRUE(has(culled, "minmax scatter") && has(culled, "shadow-map")) << list(culled);
+    EXPECT_FALSE(hasPass(culled, "epipole march")) << list(culled);
+    EXPECT_TRUE(hasPass(full, "epipole march")) << list(full);
+    EXPECT_TRUE(hasPass(culled, "minmax scatter") && hasPass(culled, "shadow-map")) << list(culled);
     expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
 }
 
@@ -200,10 +187,10 @@ TEST_F(EffectCulling, LightsWithoutTextureOrConeNeedNoTSums) {
             renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, true);
         const Frame full =
             renderFrame(renderer, render::Method::Minmax, render::Aov::Scatter, false);
-        EXPECT_TRUE(has(frame, "rectify") && has(frame, "minmax scatter")) << list(frame);
-        EXPECT_FALSE(has(frame, "prefix")) << name << ":" << list(frame);
+        EXPECT_TRUE(hasPass(frame, "rectify") && hasPass(frame, "minmax scatter")) << list(frame);
+        EXPECT_FALSE(hasPass(frame, "prefix")) << name << ":" << list(frame);
         if (scene.light.type == scene::LightType::Directional) {
-            EXPECT_FALSE(has(frame, "upload svd tables")) << list(frame);
+            EXPECT_FALSE(hasPass(frame, "upload svd tables")) << list(frame);
         }
         // Apart from the epipole march (its own rule) and the tables' upload (the first frame
         // of the renderer's slot only), the same passes.

@@ -21,16 +21,12 @@
 #include "image/compare.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
+#include "support/frame_passes.hpp"
 #include "support/measured_bound.hpp"
 #include "support/shipped_scenes.hpp"
 
 namespace vs::test {
 namespace {
-
-struct Frame {
-    FloatImage image;
-    std::vector<std::string> passes;
-};
 
 Frame renderFrame(render::Renderer& renderer, passes::GeometrySettings geometry,
                   bool depthOnlyPasses = false) {
@@ -42,17 +38,7 @@ Frame renderFrame(render::Renderer& renderer, passes::GeometrySettings geometry,
     s.shadowSize = 512;
     s.geometry = geometry;
     s.depthOnlyPasses = depthOnlyPasses;
-    render::FrameResult result = renderer.render(s);
-    Frame frame{std::move(result.image), {}};
-    for (const vk::PassTime& pass : result.passes) {
-        frame.passes.push_back(pass.name);
-    }
-    return frame;
-}
-
-bool has(const Frame& frame, const std::string& prefix) {
-    return std::any_of(frame.passes.begin(), frame.passes.end(),
-                       [&](const std::string& name) { return name.rfind(prefix, 0) == 0; });
+    return frameOf(renderer.render(s));
 }
 
 void expectSameImage(const Frame& frame, const Frame& baseline, const char* what) {
@@ -89,8 +75,8 @@ TEST_P(GeometryPasses, BatchedAndPrepassedCameraPassesGiveThePerNodeImage) {
         renderer, {.batching = passes::DrawBatching::PerMaterial, .depthPrepass = false});
     const Frame prepass = renderFrame(
         renderer, {.batching = passes::DrawBatching::PerMaterial, .depthPrepass = true});
-    EXPECT_FALSE(has(perMaterial, "camera depth"));
-    EXPECT_TRUE(has(prepass, "camera depth"));
+    EXPECT_FALSE(hasPass(perMaterial, "camera depth"));
+    EXPECT_TRUE(hasPass(prepass, "camera depth"));
     expectSameImage(perMaterial, perNode, "per material vs per node");
     expectSameImage(prepass, perNode, "after the depth pre-pass vs per node");
 }
@@ -100,9 +86,9 @@ TEST_P(GeometryPasses, DepthOnlyPassesRunAndChangeNothing) {
     render::Renderer renderer(context(), s);
     const Frame plain = renderFrame(renderer, {});
     const Frame probed = renderFrame(renderer, {}, true);
-    EXPECT_FALSE(has(plain, "depth-only"));
-    EXPECT_TRUE(has(probed, "depth-only camera"));
-    EXPECT_TRUE(has(probed, "depth-only light"));
+    EXPECT_FALSE(hasPass(plain, "depth-only"));
+    EXPECT_TRUE(hasPass(probed, "depth-only camera"));
+    EXPECT_TRUE(hasPass(probed, "depth-only light"));
     expectSameImage(probed, plain, "with the depth-only passes vs without");
 }
 

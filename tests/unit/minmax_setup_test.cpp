@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -256,6 +257,34 @@ TEST(MinmaxSetup, EyeAtTheLightStaysFinite) {
 
 }  // namespace
 
+namespace {
+
+// How far along origin + t dir (t in [0, tMax]) the ray stays in the box: the largest t at
+// which it is still inside, or 0 when it never enters. A slab test; a zero component of dir
+// is an infinite slope, not a NaN. What the knee tests ask of a light ray.
+double distanceInside(const vs::scene::Bounds& bounds, const glm::dvec3& origin,
+                      const glm::dvec3& dir, double tMax) {
+    if (bounds.empty) {
+        return 0.0;
+    }
+    double enter = 0.0, leave = tMax;
+    for (int a = 0; a < 3; ++a) {
+        if (dir[a] == 0.0) {
+            if (origin[a] < bounds.min[a] || origin[a] > bounds.max[a]) {
+                return 0.0;  // parallel to this slab and outside it
+            }
+            continue;
+        }
+        const double t1 = (bounds.min[a] - origin[a]) / dir[a];
+        const double t2 = (bounds.max[a] - origin[a]) / dir[a];
+        enter = std::max(enter, std::min(t1, t2));
+        leave = std::min(leave, std::max(t1, t2));
+    }
+    return enter <= leave ? leave : 0.0;
+}
+
+}  // namespace
+
 // window_room: the light outside sees the closed room within 0.84 rad of the eye, but the
 // rays through its window run on into the fog around the light, 3.1 rad of gamma in all. No
 // light ray past the knee meets the room, so those columns are lit end to end and are made
@@ -285,13 +314,12 @@ TEST(MinmaxSetup, ColumnsPastTheScenesBoundsAreWider) {
         for (double gamma :
              {setup.boundsEndMax, 0.5 * (setup.boundsEndMax + setup.columnMax), setup.columnMax}) {
             const glm::dvec3 dir = vs::minmax::lightRayDirection(setup, alpha, gamma);
-            EXPECT_EQ(vs::scene::distanceInside(scene.bounds, setup.lightPosition, dir, 1e3), 0.0)
+            EXPECT_EQ(distanceInside(scene.bounds, setup.lightPosition, dir, 1e3), 0.0)
                 << alpha << " " << gamma;
         }
         const glm::dvec3 before =
             vs::minmax::lightRayDirection(setup, alpha, 0.99 * setup.boundsEndMax);
-        metBeforeTheKnee |=
-            vs::scene::distanceInside(scene.bounds, setup.lightPosition, before, 1e3) > 0.0;
+        metBeforeTheKnee |= distanceInside(scene.bounds, setup.lightPosition, before, 1e3) > 0.0;
     }
     EXPECT_TRUE(metBeforeTheKnee) << "the knee is not tight";
 
@@ -326,15 +354,15 @@ TEST(MinmaxSetup, NoKneeWhereTheBoundsHoldTheWholeRange) {
     }
 }
 
-// distanceInside: where a ray leaves the box, from inside, from outside, missing it, parallel
-// to a slab, and cut by tMax.
+// distanceInside (above): where a ray leaves the box, from inside, from outside, missing it,
+// parallel to a slab, and cut by tMax.
 TEST(SceneBounds, DistanceInsideIsWhereTheRayLeavesTheBox) {
     const vs::scene::Bounds box{.min = {-1, -1, -1}, .max = {1, 2, 3}, .empty = false};
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, 0}, {0, 0, 1}, 100.0), 3.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, 1}, 100.0), 8.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, 1}, 6.0), 6.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, -5}, {0, 0, -1}, 100.0), 0.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {5, 0, 0}, {0, 0, 1}, 100.0), 0.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside(box, {0, 0, 0}, {0, 0, 1}, 1.0), 1.0);
-    EXPECT_DOUBLE_EQ(vs::scene::distanceInside({}, {0, 0, 0}, {0, 0, 1}, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, 0}, {0, 0, 1}, 100.0), 3.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, -5}, {0, 0, 1}, 100.0), 8.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, -5}, {0, 0, 1}, 6.0), 6.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, -5}, {0, 0, -1}, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {5, 0, 0}, {0, 0, 1}, 100.0), 0.0);
+    EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, 0}, {0, 0, 1}, 1.0), 1.0);
+    EXPECT_DOUBLE_EQ(distanceInside({}, {0, 0, 0}, {0, 0, 1}, 100.0), 0.0);
 }
