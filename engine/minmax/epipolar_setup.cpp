@@ -228,10 +228,10 @@ EpipolarSetup makeEpipolarSetup(const scene::Scene& scene, uint32_t width, uint3
     s.width = width;
     s.height = height;
     s.slices = settings.slices;
-    s.columns = settings.columns;
     s.epipoleAngle = settings.epipoleAngle;
     s.eye = camera.position;
     s.directional = scene.light.type == scene::LightType::Directional;
+    s.columns = columnsFor(settings, s.directional);
     const CameraBasis basis = cameraBasis(camera, width, height);
 
     // 1. The axis l and the frame around it.

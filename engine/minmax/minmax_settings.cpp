@@ -17,6 +17,12 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
                   "not in [1, {}] (the prefix-sum tables need columns + 1 texels)",
                   kMaxTextureSide - 1);
     }
+    if (s.directionalColumns + 1 > kMaxTextureSide) {
+        failField("minmax.directionalColumns", s.directionalColumns,
+                  "not 0 (minmax.columns) or in [1, {}] (the prefix-sum tables need columns + 1 "
+                  "texels)",
+                  kMaxTextureSide - 1);
+    }
     if (s.terms > kMaxTerms) {
         failField("minmax.terms", s.terms, "more than {}", kMaxTerms);
     }
@@ -58,6 +64,11 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (s.fallbackSteps < 1 || s.fallbackSteps > kMaxTextureSide) {
         failField("minmax.fallbackSteps", s.fallbackSteps, "not in [1, {}]", kMaxTextureSide);
     }
+}
+
+uint32_t columnsFor(const MinmaxSettings& settings, bool directional) {
+    return directional && settings.directionalColumns != 0 ? settings.directionalColumns
+                                                           : settings.columns;
 }
 
 uint32_t svdGridForPhase(double g) {

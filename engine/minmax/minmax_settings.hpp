@@ -17,6 +17,10 @@ using MinmaxSettings = volshadow::MinmaxSettings;
 /// Throws vs::Error naming the field ("minmax.slices") of the first setting out of range.
 void validateMinmaxSettings(const MinmaxSettings& settings);
 
+/// The rectified map's columns for a frame: directionalColumns for a directional light when
+/// it is set, columns otherwise.
+uint32_t columnsFor(const MinmaxSettings& settings, bool directional);
+
 /// The default SVD grid side for Henyey-Greenstein parameter g (algorithm.md section 5: the
 /// phase peak must span several grid cells).
 uint32_t svdGridForPhase(double g);

@@ -1,5 +1,7 @@
 #include "render/quality.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace vs::render {
@@ -66,6 +68,11 @@ QualitySettings qualitySettings(Method method, Quality quality) {
             q.columns = quality == Quality::Draft      ? 256
                         : quality == Quality::Balanced ? 1024
                                                        : 2048;
+            // A directional light's columns are offsets h across its map: its error halves
+            // with every doubling up to the DX9 limit (canopy, 256x256: 1.28% at 1024, 0.63% at
+            // 2048, 0.37% at 4095) for a walk one level deeper and a longer rectify, so it
+            // gets four times the columns (docs/results.md, "Columns for a directional light").
+            q.directionalColumns = std::min(4 * *q.columns, volshadow::kMaxTextureSide - 1);
             q.terms = quality == Quality::Draft ? 2 : 4;
             break;
     }
@@ -82,6 +89,9 @@ std::string describeQuality(const QualitySettings& preset) {
     add("steps", preset.steps);
     add("slices", preset.slices);
     add("columns", preset.columns);
+    if (preset.directionalColumns != 0u) {  // 0: as the columns
+        add("directional columns", preset.directionalColumns);
+    }
     add("terms", preset.terms);
     add("SVD grid", preset.svdGrid);
     add("epipole angle", preset.epipoleAngle);
@@ -95,6 +105,7 @@ void applyQuality(RenderSettings& settings, const QualitySettings& preset) {
     minmax::MinmaxSettings& m = settings.minmax;
     m.slices = preset.slices.value_or(m.slices);
     m.columns = preset.columns.value_or(m.columns);
+    m.directionalColumns = preset.directionalColumns.value_or(m.directionalColumns);
     m.terms = preset.terms.value_or(m.terms);
     if (preset.svdGrid) {
         m.gridBeta = *preset.svdGrid;

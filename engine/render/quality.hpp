@@ -33,6 +33,7 @@ struct QualitySettings {
     std::optional<uint32_t> steps;  ///< the ray march's, and min-max's near-epipole march
     std::optional<uint32_t> slices;
     std::optional<uint32_t> columns;
+    std::optional<uint32_t> directionalColumns;  ///< a directional light's; 0: `columns`
     std::optional<uint32_t> terms;
     std::optional<uint32_t> svdGrid;  ///< both sides of the SVD grid; 0: from the phase's |g|
     std::optional<double> epipoleAngle;

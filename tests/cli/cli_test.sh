@@ -73,6 +73,25 @@ expect "the default is the balanced preset of minmax" 0 "--quality balanced \(mi
 expect "--quality draft sets the ray march's steps" 0 "--quality draft \(raymarch\): steps [0-9]+, shadow map [0-9]+$" -- "$bin" graph --method raymarch --quality draft --size 16x16
 expect "a flag given wins over the preset" 0 "--quality high \(raymarch\): shadow map [0-9]+$" -- "$bin" graph --method raymarch --quality high --steps 16 --size 16x16
 expect "--quality takes only the three presets" 2 "" -- "$bin" graph --quality ultra --size 16x16
+# A directional light gets the preset's directional columns; --columns alone sets its columns
+# too, and --directional-columns wins for it. The tree of C columns has ceil(log2 C) level passes.
+expect_levels() {  # expect_levels NAME LEVELS -- command...
+    local name=$1 levels=$2
+    checks=$((checks + 1))
+    shift 3
+    local got
+    got=$("$@" 2>&1 | grep -c -E '^pass [0-9]+ "minmax level [0-9]+"')
+    if [ "$got" -ne "$levels" ]; then
+        echo "FAIL $name: $got tree levels, expected $levels"; failures=$((failures + 1)); return
+    fi
+    echo "ok   $name"
+}
+canopy="$src/scenes/canopy.gltf"
+expect_levels "a directional light gets the preset's 4095 directional columns" 12 -- "$bin" graph "$canopy" --size 16x16
+expect_levels "--columns 200 alone sets a directional light's columns" 8 -- "$bin" graph "$canopy" --size 16x16 --columns 200
+expect_levels "--directional-columns 600 wins for a directional light" 10 -- "$bin" graph "$canopy" --size 16x16 --columns 200 --directional-columns 600
+expect_levels "--directional-columns leaves a point light's 1024 columns" 10 -- "$bin" graph "$src/scenes/window_room.gltf" --size 16x16 --directional-columns 3000
+expect "--directional-columns above the texture limit is refused" 1 "--directional-columns 4096: not 0" -- "$bin" graph "$canopy" --size 16x16 --directional-columns 4096
 expect "shaders pass the DX9 profile" 0 "raymarch/raymarch_2d.frag" -- "$bin" shaders
 
 # Files as most glTF assets are (issue 13 item 5): no camera and no light, or several lights.

@@ -6,7 +6,9 @@
 // projector 1.44%, canopy 1.42%, unshadowed 0.04% against the same-map reference.
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <memory>
 
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
@@ -60,6 +62,30 @@ INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxScenes,
 
 class Minmax : public GpuTest {};
 
+using minmax::MinmaxSettings;
+
+/// A function of a settings edit: min-max's error at 96x72 with the edit, against the CPU
+/// reference on the same map (and no NaN or Inf in the image).
+auto minmaxErrorAt96x72(vk::Context& context, scene::Scene scene) {
+    struct Probe {
+        scene::Scene scene;
+        std::unique_ptr<render::Renderer> renderer;
+        FloatImage reference;
+    };
+    auto probe = std::make_shared<Probe>();
+    probe->scene = std::move(scene);
+    probe->renderer = std::make_unique<render::Renderer>(context, probe->scene);
+    probe->reference =
+        probe->renderer->render(scatterSettings(render::Method::Reference, 96, 72)).image;
+    return [probe](const std::function<void(MinmaxSettings&)>& edit) {
+        render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
+        edit(s.minmax);
+        const FloatImage image = probe->renderer->render(s).image;
+        EXPECT_EQ(countNonFinite(image), 0u);
+        return errorOf(image, probe->reference);
+    };
+}
+
 TEST_F(Minmax, ARendererSwitchesBackToRayMarching) {
     const scene::Scene scene = shipped("colonnade.gltf");
     render::Renderer renderer(context(), scene);
@@ -101,21 +127,32 @@ TEST_F(Minmax, ErrorFallsAsTermsSlicesAndColumnsGrow) {
 // the columns on the light rays that meet the scene: window_room's room is within 0.84 rad of
 // a 3.1 rad range. Same column count, lower error.
 TEST_F(Minmax, WiderColumnsPastTheKneeLowerAPointLightsError) {
-    const scene::Scene scene = shipped("window_room.gltf");
-    render::Renderer renderer(context(), scene);
-    const FloatImage reference =
-        renderer.render(scatterSettings(render::Method::Reference, 96, 72)).image;
-    auto error = [&](double ratio) {
-        render::RenderSettings s = scatterSettings(render::Method::Minmax, 96, 72);
-        s.minmax.outerColumnRatio = ratio;
-        const FloatImage image = renderer.render(s).image;
-        EXPECT_EQ(countNonFinite(image), 0u);
-        return errorOf(image, reference);
-    };
-    const double equal = error(1.0), wider = error(8.0);
+    const auto error = minmaxErrorAt96x72(context(), shipped("window_room.gltf"));
+    const double equal = error([](MinmaxSettings& m) { m.outerColumnRatio = 1.0; });
+    const double wider = error([](MinmaxSettings& m) { m.outerColumnRatio = 8.0; });
     std::cout << "equal columns " << equal << ", wider past the knee " << wider << " (gain "
               << wider / equal << ")\n";
     EXPECT_LT(wider / equal, boundFromMeasured(0.68));
+}
+
+// A directional light's columns are offsets across its map, and its error falls with their
+// width (engine/minmax/README.md, "Columns"): minmax.directionalColumns gives it more columns
+// than a point or spot light, whose frames it leaves alone.
+TEST_F(Minmax, DirectionalColumnsLowerADirectionalLightsErrorAndOnlyItsOwn) {
+    const auto error = minmaxErrorAt96x72(context(), shipped("canopy.gltf"));
+    const double same = error([](MinmaxSettings& m) { m.directionalColumns = 0; });
+    const double more = error([](MinmaxSettings& m) { m.directionalColumns = 4095; });
+    std::cout << "canopy: columns 1024 " << same << ", directional columns 4095 " << more
+              << " (gain " << more / same << ")\n";
+    EXPECT_LT(more / same, boundFromMeasured(0.294));
+
+    const scene::Scene room = shipped("window_room.gltf");
+    render::Renderer pointRenderer(context(), room);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax, 48, 36);
+    const FloatImage point = pointRenderer.render(s).image;
+    s.minmax.directionalColumns = 4095;
+    EXPECT_EQ(errorOf(pointRenderer.render(s).image, point), 0.0)
+        << "a point light's frame changed with the directional columns";
 }
 
 // A medium whose sigma_t differs per channel needs one SVD per channel: the tables keep three

@@ -46,6 +46,9 @@ TEST(MinmaxSettings, ValidationNamesTheField) {
     s.columns = 4096;  // columns + 1 prefix-sum texels
     expectField(s, "minmax.columns");
     s = {};
+    s.directionalColumns = 4096;
+    expectField(s, "minmax.directionalColumns");
+    s = {};
     s.terms = 17;
     expectField(s, "minmax.terms");
     s = {};
@@ -351,6 +354,25 @@ TEST(MinmaxSetup, NoKneeWhereTheBoundsHoldTheWholeRange) {
         EXPECT_DOUBLE_EQ(setup.boundsEndMax, setup.columnMax);
         EXPECT_EQ(setup.columnMap.kneeColumn, double(setup.columns));
         EXPECT_DOUBLE_EQ(setup.columnMap.width, setup.columnMax / setup.columns);
+    }
+}
+
+// minmax.directionalColumns sets a directional light's columns and no other light's; 0 leaves
+// every light on minmax.columns.
+TEST(MinmaxSetup, DirectionalColumnsAreADirectionalLightsOnly) {
+    MinmaxSettings m;
+    m.columns = 300;
+    m.directionalColumns = 1200;
+    for (const auto type : {vs::scene::LightType::Point, vs::scene::LightType::Spot,
+                            vs::scene::LightType::Directional}) {
+        SCOPED_TRACE(vs::scene::toString(type));
+        const vs::scene::Scene scene = vs::test::occluderScene(type);
+        const bool directional = type == vs::scene::LightType::Directional;
+        EXPECT_EQ(vs::minmax::makeEpipolarSetup(scene, 64, 48, m).columns,
+                  directional ? 1200u : 300u);
+        MinmaxSettings same = m;
+        same.directionalColumns = 0;
+        EXPECT_EQ(vs::minmax::makeEpipolarSetup(scene, 64, 48, same).columns, 300u);
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "image/compare.hpp"
+#include "render/quality.hpp"
 #include "render/renderer.hpp"
 #include "scene/gltf_loader.hpp"
 
@@ -18,6 +19,14 @@ namespace vs::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// The settings of `volshadow render --quality balanced` (its default) for min-max.
+render::RenderSettings balancedSettings() {
+    render::RenderSettings s;
+    render::applyQuality(
+        s, render::qualitySettings(render::Method::Minmax, render::Quality::Balanced));
+    return s;
+}
 
 }  // namespace
 
@@ -102,7 +111,9 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
         minmaxRenderers.push_back(std::make_unique<render::Renderer>(context, scene));
     }
 
-    render::RenderSettings errorSettings;
+    // Min-max as `volshadow render` runs it: the balanced preset (equal to the library's
+    // defaults but for a directional light's columns).
+    render::RenderSettings errorSettings = balancedSettings();
     errorSettings.width = config.errorSize.width;
     errorSettings.height = config.errorSize.height;
     errorSettings.shadowSize = config.shadowSize;
@@ -188,7 +199,7 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
 
     // The timed frames render the final image, so "frame" is everything a frame does:
     // shadow map, camera, scattering and composite.
-    render::RenderSettings timed;
+    render::RenderSettings timed = balancedSettings();
     timed.width = config.timingSize.width;
     timed.height = config.timingSize.height;
     timed.shadowSize = config.shadowSize;

@@ -67,6 +67,7 @@ void setKnob(RenderSettings& s, const std::string& knob, double value) {
         m.slices = count;
     } else if (knob == "columns") {
         m.columns = count;
+        m.directionalColumns = 0;  // the knob is every light's count
     } else if (knob == "terms") {
         m.terms = count;
     } else if (knob == "svd-grid") {
@@ -101,9 +102,9 @@ std::string baseName(const std::string& name) {
 std::string keyOf(const SweepPoint& p) {
     const RenderSettings& s = p.settings;
     const minmax::MinmaxSettings& m = s.minmax;
-    return fmt::format("{} {} {} {} {} {} {} {} {} {}", render::toString(p.method),
+    return fmt::format("{} {} {} {} {} {} {} {} {} {} {}", render::toString(p.method),
                        static_cast<int>(s.path), s.shadowSize, s.steps, m.slices, m.columns,
-                       m.terms, m.gridBeta, m.gridGamma, m.epipoleAngle);
+                       m.directionalColumns, m.terms, m.gridBeta, m.gridGamma, m.epipoleAngle);
 }
 
 class Planner {

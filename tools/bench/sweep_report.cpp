@@ -7,8 +7,9 @@ namespace vs::bench {
 
 namespace {
 
-/// The settings a point's method reads; the others are left empty (CSV) or out (JSON).
-nlohmann::json settingsJson(const SweepPoint& p) {
+/// The settings a point's method reads; the others are left empty (CSV) or out (JSON). The
+/// columns are those the scene's light gets (minmax::columnsFor).
+nlohmann::json settingsJson(const SweepPoint& p, const std::string& light) {
     const render::RenderSettings& s = p.settings;
     const minmax::MinmaxSettings& m = s.minmax;
     nlohmann::json json{{"shadow_size", s.shadowSize}, {"steps", s.steps}};
@@ -20,7 +21,7 @@ nlohmann::json settingsJson(const SweepPoint& p) {
     // integration runs on the CPU.
     json["path"] = p.method == render::Method::Minmax ? "fragment" : "cpu";
     json["slices"] = m.slices;
-    json["columns"] = m.columns;
+    json["columns"] = minmax::columnsFor(m, light == "directional");
     json["terms"] = m.terms;
     json["svd_grid"] = m.gridBeta;  // 0: chosen from the phase function's |g|
     json["epipole_angle"] = m.epipoleAngle;
@@ -50,7 +51,7 @@ std::string sweepCsv(const SweepResult& result) {
     }
     out += "\n";
     for (const SweepRow& r : result.rows) {
-        const nlohmann::json s = settingsJson(r.point);
+        const nlohmann::json s = settingsJson(r.point, result.light);
         const bool minmax = r.point.method == render::Method::Minmax;
         out += fmt::format(
             "{},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{:.6g},{:.4f},{:.4f},{:.4f},{},{},{},{:.2f}"
@@ -77,7 +78,7 @@ std::string sweepJson(const SweepRunInfo& info, const SweepResult& result) {
         }
         nlohmann::json point{{"method", render::toString(r.point.method)},
                              {"knobs", r.point.knobs},
-                             {"settings", settingsJson(r.point)},
+                             {"settings", settingsJson(r.point, result.light)},
                              {"error_same_map", r.errorSameMap},
                              {"error_exact", r.errorExact},
                              {"frame_ms", r.frameMs},
@@ -101,7 +102,7 @@ std::string sweepJson(const SweepRunInfo& info, const SweepResult& result) {
     for (const auto& [point, message] : result.refused) {
         refused.push_back({{"method", render::toString(point.method)},
                            {"knobs", point.knobs},
-                           {"settings", settingsJson(point)},
+                           {"settings", settingsJson(point, result.light)},
                            {"message", message}});
     }
     nlohmann::json references = nlohmann::json::object();

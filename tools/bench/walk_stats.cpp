@@ -192,6 +192,9 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--slices", o.minmax.slices)->capture_default_str();
     app.add_option("--columns", o.minmax.columns)->capture_default_str();
+    app.add_option("--directional-columns", o.minmax.directionalColumns,
+                   "a directional light's columns; 0 = --columns")
+        ->capture_default_str();
     app.add_option("--terms", o.minmax.terms)->capture_default_str();
     app.add_option("--outer-column-ratio", o.minmax.outerColumnRatio)->capture_default_str();
     try {

@@ -163,7 +163,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->group(mm);
     command
         .add_option(flagFor("--columns", "minmax.columns"), m.columns,
-                    "light-angle columns of the rectified map, <= 4095" + std::string(kFromQuality))
+                    "light-angle columns of the rectified map, <= 4095; a directional light's "
+                    "too unless --directional-columns is given" +
+                        std::string(kFromQuality))
+        ->group(mm);
+    command
+        .add_option(flagFor("--directional-columns", "minmax.directionalColumns"),
+                    m.directionalColumns,
+                    "columns for a directional light, <= 4095; 0 = --columns (default: the "
+                    "--quality preset's, 4 times its columns, unless --columns is given)")
         ->group(mm);
     command
         .add_option(flagFor("--terms", "minmax.terms"), m.terms,
@@ -305,10 +313,15 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
     for (auto [flag, field] :
          {std::pair{"--shadow-size", &preset.shadowSize}, std::pair{"--steps", &preset.steps},
           std::pair{"--slices", &preset.slices}, std::pair{"--columns", &preset.columns},
-          std::pair{"--terms", &preset.terms}, std::pair{"--svd-grid", &preset.svdGrid}}) {
+          std::pair{"--terms", &preset.terms}, std::pair{"--svd-grid", &preset.svdGrid},
+          std::pair{"--directional-columns", &preset.directionalColumns}}) {
         if (given(flag)) {
             field->reset();
         }
+    }
+    // --columns alone sets every light's columns: a directional light's follow it.
+    if (given("--columns") && !given("--directional-columns")) {
+        preset.directionalColumns = 0;
     }
     if (given("--epipole-angle")) {
         preset.epipoleAngle.reset();

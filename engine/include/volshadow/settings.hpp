@@ -21,6 +21,11 @@ struct MinmaxSettings {
     /// factor T from the nearest row, and a projector texture needs the rows (docs/results.md).
     uint32_t slices = 1024;
     uint32_t columns = 1024;  ///< light-angle columns, 1..4095, any width
+    /// Columns for a directional light, 1..4095; 0 = `columns`. A directional light's error
+    /// falls with its column width (its columns are offsets h, not angles at a light) while its
+    /// walk grows only by a level a doubling: the balanced preset gives it 4095
+    /// (docs/results.md, "Columns for a directional light").
+    uint32_t directionalColumns = 0;
     /// Columns that only rays leaving the scene's bounds reach are this many times wider
     /// than those inside, 1..64; 1 = equal columns over the whole range (engine/minmax/README.md,
     /// "Columns"). The bounds hold every surface, so the columns inside get the shadows.

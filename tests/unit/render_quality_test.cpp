@@ -1,0 +1,56 @@
+// The --quality presets (render/quality.hpp): what each sets for min-max, that a directional
+// light gets four times the columns up to the DX9 limit, and that applying a preset sets the
+// settings it names and leaves the others.
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "render/quality.hpp"
+
+namespace {
+
+using vs::render::Method;
+using vs::render::Quality;
+
+TEST(Quality, ADirectionalLightGetsFourTimesTheColumnsUpToTheTextureLimit) {
+    const struct {
+        Quality quality;
+        uint32_t columns, directional;
+    } expected[] = {
+        {Quality::Draft, 256, 1024}, {Quality::Balanced, 1024, 4095}, {Quality::High, 2048, 4095}};
+    for (const auto& e : expected) {
+        SCOPED_TRACE(vs::render::toString(e.quality));
+        for (const Method method : {Method::Minmax, Method::Incremental}) {
+            const vs::render::QualitySettings q = vs::render::qualitySettings(method, e.quality);
+            EXPECT_EQ(q.columns, e.columns);
+            EXPECT_EQ(q.directionalColumns, e.directional);
+            vs::render::RenderSettings s;
+            vs::render::applyQuality(s, q);
+            EXPECT_EQ(s.minmax.columns, e.columns);
+            EXPECT_EQ(s.minmax.directionalColumns, e.directional);
+            EXPECT_NE(vs::render::describeQuality(q).find(
+                          fmt::format("directional columns {}", e.directional)),
+                      std::string::npos)
+                << vs::render::describeQuality(q);
+        }
+        // The ray march has no columns: the preset leaves them alone.
+        vs::render::RenderSettings s;
+        vs::render::applyQuality(s, vs::render::qualitySettings(Method::Raymarch, e.quality));
+        EXPECT_EQ(s.minmax.directionalColumns, 0u);
+    }
+}
+
+// A preset whose directional columns were reset (a --columns given alone) leaves the setting
+// at the caller's value and says nothing of it.
+TEST(Quality, AResetDirectionalColumnsIsLeftToTheCaller) {
+    vs::render::QualitySettings q = vs::render::qualitySettings(Method::Minmax, Quality::Balanced);
+    q.directionalColumns = 0;
+    vs::render::RenderSettings s;
+    vs::render::applyQuality(s, q);
+    EXPECT_EQ(s.minmax.directionalColumns, 0u);
+    EXPECT_EQ(vs::render::describeQuality(q).find("directional"), std::string::npos)
+        << vs::render::describeQuality(q);
+}
+
+}  // namespace
