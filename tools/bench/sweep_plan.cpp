@@ -254,7 +254,7 @@ SweepKnobs defaultKnobs(bool dense) {
         list("slices", "min-max rectified rows, alone",
              pick({128, 256, 512, 2048}, {64, 128, 256, 512, 768, 1536, 2048, 4096})),
         list("columns", "min-max rectified columns, alone",
-             pick({128, 256, 512, 2048}, {64, 128, 256, 512, 768, 1536, 2048, 4095})),
+             pick({128, 256, 512, 2048, 4095}, {64, 128, 256, 512, 768, 1536, 2048, 4095})),
         list("terms", "min-max SVD terms, alone", pick({1, 2, 3, 6}, {1, 2, 3, 5, 6, 8, 12})),
         list("svd-grid", "min-max SVD grid side, alone (0: from |g|)",
              pick({32, 128, 256}, {16, 32, 64, 128, 256, 512})),
