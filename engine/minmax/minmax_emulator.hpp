@@ -28,7 +28,7 @@ struct MinmaxStats {
         0;                  ///< pixels ray-marched instead (rayMarched: epipole discs, short spans)
     uint32_t terms = 0;     ///< SVD terms used (0 for a directional light)
     double residual = 0.0;  ///< the tables' largest relative SVD residual
-    size_t iterations = 0;  ///< traversal node reads, summed over the traversed pixels
+    size_t iterations = 0;  ///< traversal nodes visited, summed over the traversed pixels
 };
 
 /// Everything the per-pixel pass reads, built once per frame (passes 3-5 of algorithm.md 10).

@@ -12,7 +12,7 @@
 // beyond x_end. Lit stretches are merged into maximal runs and reported once each, so the
 // caller pays its prefix-sum reads per run, not per node.
 //
-// Walk: at column c on level k (node width 2^k), read node c / 2^k; mixed: go down one level;
+// Walk: at column c on level k (node width 2^k), node c / 2^k; mixed: go down one level;
 // lit or shadowed: if the node reaches past c_end (it holds c_end, and c_last, which is
 // c_end or c_end - 1 >= c) the rest of the ray, partial column included, is that, and the
 // walk ends; else step c += 2^k and climb while c is a multiple of 2^(k+1) and
@@ -20,9 +20,18 @@
 // reading: a ray ending in a uniform stretch then finishes in one read where splitting took
 // one per binary digit of the stretch. Steps land only on c + 2^k <= c_end < columns, so the
 // odd-width end nodes' missing children are never read as if real.
-// Each node read is one iteration; after maxIterations, the rest [c, x_end] is marched in
-// fallbackSteps steps of q = ceil((c_end + 1 - c) / fallbackSteps) columns, each lit iff S at
-// its column min(c + m q + floor(q / 2), c_last) is > beta (exact when q = 1).
+// Reads, as the GPU's tree atlas holds them (engine/passes/minmax/tree_atlas.hpp): a texel
+// holds a node's two children, and each iteration reads the texel of the current node's
+// parent: the node and its sibling. A left child passed is followed by its right sibling
+// (a step after a left child never climbs), taken from the same texel in the same
+// iteration; so an iteration visits one or two nodes and meets up to two edges.
+// maxIterations bounds the nodes visited (not the reads): after that many, the rest [c, x_end]
+// is marched in fallbackSteps steps of q = ceil((c_end + 1 - c) / fallbackSteps) columns,
+// each lit iff S at its column min(c + m q + floor(q / 2), c_last) is > beta (exact when
+// q = 1).
+// The shader (shaders/minmax/scatter.glsl) keeps the edges it meets in a buffer of eight and
+// reads them in rounds: its loop stops when seven or more wait (an iteration may add two),
+// so a round can end at an odd count; edgeRounds and oddRounds count what it does.
 
 #include <algorithm>
 #include <cmath>
@@ -52,12 +61,20 @@ struct RowEnd {
 };
 
 struct TraversalResult {
-    uint32_t iterations = 0;  ///< node reads of the walk (the partial column included)
-    bool boundHit = false;    ///< the walk stopped at maxIterations and the rest was marched
-    uint32_t runs = 0;        ///< maximal lit runs found (each two edges: opened, closed)
-    /// Reads of a node right after a read of its left sibling (same parent): a texel holding
-    /// both children of a node would have given them with that read (docs/results.md).
-    uint32_t siblingReads = 0;
+    /// Nodes the walk visits (maxIterations bounds them; the partial column included).
+    uint32_t iterations = 0;
+    /// Texel reads of the walk: an iteration of the shader's loop reads one texel, which holds
+    /// a node and its sibling (the partial column's read of S included).
+    uint32_t reads = 0;
+    /// Nodes taken from the texel read for their left sibling: the reads a texel of one node
+    /// would have taken besides (docs/results.md).
+    uint32_t pairedNodes = 0;
+    bool boundHit = false;  ///< the walk stopped at maxIterations and the rest was marched
+    uint32_t runs = 0;      ///< maximal lit runs found (each two edges: opened, closed)
+    /// Times the shader reads its waiting edges (rounds; at least 1), and those of them that
+    /// read an odd count before the end (seven edges waiting when its loop stopped).
+    uint32_t edgeRounds = 0;
+    uint32_t oddRounds = 0;
 };
 
 /// Calls onRun(a, b) (floats, column coordinates, a < b) for each maximal lit run of the ray.
@@ -73,18 +90,26 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
     const float* sRow = map.s.data() + size_t{row} * map.columns;
     const auto readS = [&](float column) { return sRow[static_cast<size_t>(column)]; };
 
+    // The shader's edge buffer (scatter.glsl): edges waiting, and reading them.
+    uint32_t waiting = 0;
+    const auto readWaiting = [&]() {
+        ++result.edgeRounds;
+        waiting = 0;
+    };
     float runStart = -1.0f;  // < 0: no open run
     // A stretch starting at column coordinate a, lit or not: opens or closes the run.
     const auto visit = [&](bool lit, float a) {
+        if (lit == (runStart >= 0.0f)) {
+            return;
+        }
         if (lit) {
-            if (runStart < 0.0f) {
-                runStart = a;
-            }
-        } else if (runStart >= 0.0f) {
+            runStart = a;
+        } else {
             onRun(runStart, a);
             ++result.runs;
             runStart = -1.0f;
         }
+        ++waiting;
     };
 
     float c = 0.0f;
@@ -97,33 +122,58 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
             size *= 2.0f;
         }
     };
-    climb();
     bool covered = false;  // a uniform node reached past c_end
-    float lastLevel = -1.0f, lastIndex = -1.0f;
-    for (uint32_t it = 0; it < maxIterations && c < cEnd; ++it) {
-        ++result.iterations;
-        const float index = std::floor(c / size);
-        if (level == lastLevel && index == lastIndex + 1.0f && std::fmod(index, 2.0f) == 1.0f) {
-            ++result.siblingReads;
-        }
-        lastLevel = level;
-        lastIndex = index;
-        const glm::vec2 node = minmaxNode(tree, map, row, static_cast<uint32_t>(level),
-                                          static_cast<uint32_t>(c / size));
+    // The node at c on level k: passed when uniform, descended when mixed. True when passed.
+    const auto step = [&](glm::vec2 node) {
         if (node.x > beta || node.y <= beta) {
             visit(node.x > beta, c);
             if (c + size > cEnd) {
                 covered = true;  // the node holds the rest of the ray
                 c = cEnd;
-                break;
+            } else {
+                c += size;
             }
-            c += size;
+            return true;
+        }
+        level -= 1.0f;  // mixed; level 0 nodes never are (min == max)
+        size *= 0.5f;
+        return false;
+    };
+    climb();
+    while (result.iterations < maxIterations && c < cEnd) {
+        if (waiting >= 7) {
+            result.oddRounds += waiting % 2;
+            readWaiting();  // no room for an iteration's two edges: the round ends
+        }
+        ++result.iterations;
+        ++result.reads;
+        // The texel of the node's parent: the node (a half) and its sibling (the other).
+        const float index = std::floor(c / size);
+        const bool left = std::fmod(index, 2.0f) == 0.0f;
+        const auto node = [&](float i) {
+            return minmaxNode(tree, map, row, static_cast<uint32_t>(level),
+                              static_cast<uint32_t>(i));
+        };
+        bool passed = step(node(index));
+        if (passed && left && c < cEnd && result.iterations < maxIterations) {
+            ++result.iterations;
+            ++result.pairedNodes;
+            passed = step(node(index + 1.0f));
+        }
+        if (passed) {
             climb();
-        } else {
-            level -= 1.0f;  // mixed; level 0 nodes never are (min == max)
-            size *= 0.5f;
         }
     }
+    if (waiting >= 7) {
+        result.oddRounds += waiting % 2;
+        readWaiting();
+    }
+    const auto meetOne = [&](bool lit, float a) {  // the march's edges, one at a time
+        if (lit != (runStart >= 0.0f) && waiting >= 8) {
+            readWaiting();
+        }
+        visit(lit, a);
+    };
 
     // The last column whose centre is not beyond the ray's end. A ray that ends on a lit
     // surface is lit right up to its end, while the light ray through the centre of its end
@@ -141,12 +191,14 @@ TraversalResult traverseRow(const MinmaxTree& tree, const RectifiedMap& map, uin
                 break;
             }
             const float column = std::min(a + std::floor(0.5f * q), cLast);
-            visit(readS(column) > beta, a);
+            meetOne(readS(column) > beta, a);
         }
     } else if (!covered && end.partial) {
         ++result.iterations;
-        visit(readS(cLast) > beta, cEnd);
+        ++result.reads;
+        meetOne(readS(cLast) > beta, cEnd);
     }
+    readWaiting();
     if (runStart >= 0.0f) {
         onRun(runStart, xEnd);
         ++result.runs;

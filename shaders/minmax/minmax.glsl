@@ -22,11 +22,10 @@ vec4 texel(sampler2D t, float x, float y, vec2 size) {
     return textureLod(t, (vec2(x, y) + 0.5) / size, 0.0);
 }
 
-// Texel of node 0 of row 0 of the tree level whose nodes span `size` = 2^k columns
-// (engine/passes/minmax/tree_atlas.hpp); `inverseSize` = 1 / size.
-vec2 levelOrigin(float size, float inverseSize) {
-    return size > 1.5 ? vec2(mm.treeA - mm.treeB * inverseSize, mm.treeY)
-                      : vec2(0.0);
+// Texel n = 0 of row 0 of tree level k >= 1, whose nodes span `size` = 2^k columns and whose
+// texels hold their children (engine/passes/minmax/tree_atlas.hpp); `inverseSize` = 1 / size.
+vec2 levelOrigin(float inverseSize) {
+    return vec2(mm.treeA - mm.treeB * inverseSize, 0.0);
 }
 
 float rowCoordinate(float alpha) {

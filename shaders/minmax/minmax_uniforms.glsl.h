@@ -22,10 +22,10 @@
             VS_VEC3(scale) VS_FLOAT(                                                               \
                 padScale) /* multiplies the sums (gpu_tables.hpp) */ /* level k >= 1 of the tree   \
                                                                         starts at (treeA - treeB / \
-                                                                        2^k, treeY)                \
+                                                                        2^k, 0)                    \
                                                                         (tree_atlas.hpp) */        \
-        VS_FLOAT(treeA) VS_FLOAT(treeB) VS_FLOAT(treeY)                                            \
-            VS_FLOAT(padTree) /* tail criterion: threshold in gamma (0: none), sigma_t max,        \
+        VS_FLOAT(treeA) VS_FLOAT(treeB) VS_FLOAT(padTree0)                                         \
+            VS_FLOAT(padTree1) /* tail criterion: threshold in gamma (0: none), sigma_t max,        \
                                  attenuation change */                                             \
         VS_FLOAT(tailGamma) VS_FLOAT(tailSigmaT) VS_FLOAT(tailChange) VS_FLOAT(                    \
             padTail) /* per-row P of a spot light: columns a texel (k), its width C + 1 */         \

@@ -1,22 +1,27 @@
 // Rectification (algorithm.md 4): S[alpha_r, column j] = the largest camera angle beta at
 // which the light ray (alpha_r, centre of j) is still lit; with RECTIFY_T also the light
 // factor T = spot falloff * projector colour of that light ray (algorithm.md 8). S goes to
-// level 0 of the tree atlas as (min, max) = (S, S); T into the same texels of a texture of the
-// atlas's size (the pass's scissor is the level-0 rectangle). Both forms run the same
-// functions per texel: the fragment form writes two colour attachments, the compute form
-// (COMPUTE_FORM, 8x8 groups over columns x slices) stores into the same two images.
+// level 1 of the tree atlas, two columns a texel: texel n = (S_2n, S_2n, S_2n+1, S_2n+1), the
+// last one of an odd column count copying S_2n into both halves (tree_atlas.hpp); T to texel
+// (column, row) of a texture of the atlas's size. Both forms run the same functions: the
+// compute form (COMPUTE_FORM, 8x8 groups over the level-1 texels x slices) computes a texel
+// of level 1 and the T of its two columns per invocation; the fragment form writes colour
+// attachments, and a fragment writes only its own texel of each: without T it covers level 1
+// (a texel of level 1 a fragment), with T it covers columns x slices, every fragment writing
+// the T of its column and the first ceil(columns / 2) the level-1 texel of their x (the others
+// write zero into the atlas past level 1, where the tree passes write the levels above).
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "minmax/minmax.glsl"
 
 #if defined(COMPUTE_FORM)
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 6, rg32f) uniform writeonly image2D levelZeroImage;
+layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D levelOneImage;
 #if defined(RECTIFY_T)
 layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D lightFactorImage;
 #endif
 #else
-layout(location = 0) out vec2 levelZero;
+layout(location = 0) out vec4 levelOne;
 #if defined(RECTIFY_T)
 layout(location = 1) out vec4 lightFactor;
 #endif
@@ -97,25 +102,39 @@ vec4 rectifiedLightFactor(vec2 at) {
 }
 #endif
 
+// Texel n of level 1 in `row`: S of columns 2n and 2n + 1, or 2n twice for a lone last column.
+vec4 levelOneTexel(float n, float row) {
+    float left = rectifiedValue(vec2(2.0 * n, row));
+    float right = 2.0 * n + 1.0 < mm.columns ? rectifiedValue(vec2(2.0 * n + 1.0, row)) : left;
+    return vec4(left, left, right, right);
+}
+
 #if defined(COMPUTE_FORM)
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
-    if (float(texel.x) >= mm.columns || float(texel.y) >= mm.slices) {
-        return;  // level 0 is columns x slices
+    if (2.0 * float(texel.x) >= mm.columns || float(texel.y) >= mm.slices) {
+        return;  // level 1 is ceil(columns / 2) x slices
     }
-    float s = rectifiedValue(vec2(texel));
-    imageStore(levelZeroImage, texel, vec4(s, s, 0.0, 0.0));
+    imageStore(levelOneImage, texel, levelOneTexel(float(texel.x), float(texel.y)));
 #if defined(RECTIFY_T)
-    imageStore(lightFactorImage, texel, rectifiedLightFactor(vec2(texel)));
+    for (int i = 0; i < 2; ++i) {
+        ivec2 column = ivec2(2 * texel.x + i, texel.y);
+        if (float(column.x) < mm.columns) {
+            imageStore(lightFactorImage, column, rectifiedLightFactor(vec2(column)));
+        }
+    }
 #endif
 }
 #else
 void main() {
     vec2 at = floor(gl_FragCoord.xy);
-    float s = rectifiedValue(at);
-    levelZero = vec2(s, s);
 #if defined(RECTIFY_T)
     lightFactor = rectifiedLightFactor(at);
+    if (2.0 * at.x >= mm.columns) {
+        levelOne = vec4(0.0);  // past level 1: T only
+        return;
+    }
 #endif
+    levelOne = levelOneTexel(at.x, at.y);
 }
 #endif

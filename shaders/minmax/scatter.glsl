@@ -11,27 +11,33 @@
 #include "minmax/minmax.glsl"
 
 layout(set = 0, binding = 3) uniform sampler2D surfaceDistanceMap;
-layout(set = 0, binding = 4) uniform sampler2D tree;  // S and every level (tree_atlas.hpp)
+layout(set = 0, binding = 4) uniform sampler2D tree;  // every level above S (tree_atlas.hpp)
 #include "minmax/lit_runs.glsl"
 
 
-// Node `index` of the level whose nodes span `size` = 2^level columns.
+// Texel `index` of the level whose nodes span `size` = 2^k columns, k >= 1: the two children
+// of node `index`, (minLeft, maxLeft, minRight, maxRight) (tree_atlas.hpp).
 // `inverseSize` = 1 / size, exact for a power of two: products instead of divisions in the
 // walk's loop (and the atlas's inverse size from the uniforms: at texel centres the rounding
 // of a product cannot change the texel).
-vec2 readNode(float size, float inverseSize, float index) {
-    vec2 origin = levelOrigin(size, inverseSize);
+vec4 readTexel(float inverseSize, float index) {
+    vec2 origin = levelOrigin(inverseSize);
 #if defined(COMPUTE_FORM)
     // Compute may fetch a texel by its integer address: no normalised coordinate to build and
     // no filter (the DX9 profile has neither texelFetch nor integer addresses).
-    return texelFetch(tree, ivec2(origin.x + index, origin.y + gRow), 0).rg;
+    return texelFetch(tree, ivec2(origin.x + index, origin.y + gRow), 0);
 #else
     vec2 at = vec2(origin.x + index, origin.y + gRow) + 0.5;
-    return textureLod(tree, at * mm.inverseAtlas, 0.0).rg;
+    return textureLod(tree, at * mm.inverseAtlas, 0.0);
 #endif
 }
 
-float readS(float column) { return readNode(1.0, 1.0, column).r; }
+// S of a column: a half of its level-1 texel (columns 2n and 2n + 1).
+float readS(float column) {
+    float pair = floor(column * 0.5);
+    vec4 texel = readTexel(0.5, pair);
+    return column - 2.0 * pair < 0.5 ? texel.r : texel.b;
+}
 
 bool gOpen;  // a lit run is open
 
@@ -48,13 +54,16 @@ float edgeOf(bool lit, float a) {
 // a SIMD group together: reading each at once cost a round of reads in every iteration in
 // which any one pixel of the group met an edge, and the reads' code inside the loop slowed
 // every iteration (lavapipe: 143 -> 105 ms on colonnade at 512x512). Edges alternate open (-)
-// and close (+), the first one opening; the buffer is emptied only when full (8, an even
-// count) or at the end, so an edge's sign is its slot's parity. A directional light's runs
-// wait the same way: their closed form (three exponentials) kept out of the loop.
+// and close (+), the first one opening. An iteration of the walk can meet two edges (a node
+// and its sibling, from one texel), so its loop stops with seven or eight waiting; the
+// buffer is also emptied at the end, so an edge's sign is the parity of its slot plus that of
+// the edges emptied before it (gEmptied). A directional light's runs wait the same way: their
+// closed form (three exponentials) kept out of the loop.
 const float kEdgeSlots = 8.0;
 vec4 gEdgesLow;
 vec4 gEdgesHigh;
 float gEdges;
+float gEmptied;  // parity of the edges read before those waiting: 0 or 1
 
 void meetEdge(float x) {
     gEdgesLow = mix(gEdgesLow, vec4(x), equal(vec4(gEdges), vec4(0.0, 1.0, 2.0, 3.0)));
@@ -63,6 +72,8 @@ void meetEdge(float x) {
 }
 
 bool edgesFull() { return gEdges >= kEdgeSlots; }
+// Room for the two edges of one iteration of the walk.
+bool roomForTwo() { return gEdges < kEdgeSlots - 1.0; }
 
 void readWaitingEdges() {
     for (int k = 0; k < int(kEdgeSlots); ++k) {
@@ -72,8 +83,9 @@ void readWaitingEdges() {
         vec4 low = vec4(equal(vec4(float(k)), vec4(0.0, 1.0, 2.0, 3.0)));
         vec4 high = vec4(equal(vec4(float(k)), vec4(4.0, 5.0, 6.0, 7.0)));
         float x = dot(gEdgesLow, low) + dot(gEdgesHigh, high);
-        addEdge(x, mod(float(k), 2.0) < 0.5 ? -1.0 : 1.0);
+        addEdge(x, mod(float(k) + gEmptied, 2.0) < 0.5 ? -1.0 : 1.0);
     }
+    gEmptied = mod(gEmptied + gEdges, 2.0);
     gEdges = 0.0;
 }
 
@@ -82,6 +94,7 @@ float gLevel;
 float gSize;
 float gInverseSize;  // 1 / gSize
 float gEnd;
+bool gCovered;  // a uniform node held the rest of the ray (traversal_cpu.hpp)
 void climb() {
     for (int k = 0; k < 16; ++k) {
         if (!(gLevel + 1.0 < mm.levels && fract(gC * 0.5 * gInverseSize) == 0.0 &&
@@ -92,6 +105,26 @@ void climb() {
         gSize *= 2.0;
         gInverseSize *= 0.5;
     }
+}
+
+// The node at gC on level gLevel, (min, max): passed when lit or shadowed all through (its
+// edge, if it opens or closes a run, in `edge`, else -1), descended when mixed. True when passed.
+bool stepNode(vec2 node, out float edge) {
+    edge = -1.0;
+    if (node.x > gBeta || node.y <= gBeta) {
+        edge = edgeOf(node.x > gBeta, gC);
+        if (gC + gSize > gEnd) {
+            gCovered = true;  // the node holds the rest of the ray
+            gC = gEnd;
+        } else {
+            gC += gSize;
+        }
+        return true;
+    }
+    gLevel -= 1.0;
+    gSize *= 0.5;
+    gInverseSize *= 2.0;
+    return false;
 }
 
 vec4 minmaxScatter(vec2 pixel) {
@@ -108,45 +141,49 @@ vec4 minmaxScatter(vec2 pixel) {
     clearSums();
     gOpen = false;
     gEdges = 0.0;
+    gEmptied = 0.0;
     gEdgesLow = vec4(0.0);
     gEdgesHigh = vec4(0.0);
     gC = 0.0;
     gLevel = 0.0;
     gSize = 1.0;
     gInverseSize = 1.0;
+    gCovered = false;
     climb();
-    bool covered = false;
     int maxIterations = int(mm.maxIterations);
-    int it = 0;
-    // The walk, in rounds that end when eight edges wait: the loop that reads the tree holds
-    // no table reads.
+    int it = 0;  // nodes visited: the bound counts nodes, two of which one read may give
+    // The walk, in rounds that end when seven or eight edges wait: the loop that reads the
+    // tree holds no table reads. Each iteration reads the texel of the node's parent: the node
+    // and its sibling. A left child passed is followed by its right sibling (a step after a
+    // left child never climbs), from the same texel.
     for (int round = 0; round < kMaxTraversal; ++round) {
         for (int step = 0; step < kMaxTraversal; ++step) {
-            if (it >= maxIterations || !(gC < gEnd) || edgesFull()) {
+            if (it >= maxIterations || !(gC < gEnd) || !roomForTwo()) {
                 break;
             }
             ++it;
-            vec2 node = readNode(gSize, gInverseSize, floor(gC * gInverseSize));
-            float edge = -1.0;
-            if (node.x > gBeta || node.y <= gBeta) {
-                edge = edgeOf(node.x > gBeta, gC);
-                if (gC + gSize > gEnd) {
-                    covered = true;  // the node holds the rest of the ray (traversal_cpu.hpp)
-                    gC = gEnd;
-                } else {
-                    gC += gSize;
-                    climb();
-                }
-            } else {
-                gLevel -= 1.0;
-                gSize *= 0.5;
-                gInverseSize *= 2.0;
+            float index = floor(gC * gInverseSize);
+            float parent = floor(index * 0.5);
+            vec4 pair = readTexel(0.5 * gInverseSize, parent);
+            bool left = index - 2.0 * parent < 0.5;
+            float edge;
+            float siblingEdge = -1.0;
+            bool passed = stepNode(left ? pair.xy : pair.zw, edge);
+            if (passed && left && gC < gEnd && it < maxIterations) {
+                ++it;
+                passed = stepNode(pair.zw, siblingEdge);
+            }
+            if (passed) {
+                climb();
             }
             if (edge >= 0.0) {
                 meetEdge(edge);
             }
+            if (siblingEdge >= 0.0) {
+                meetEdge(siblingEdge);
+            }
         }
-        if (!edgesFull()) {
+        if (roomForTwo()) {
             break;
         }
         readWaitingEdges();
@@ -173,7 +210,7 @@ vec4 minmaxScatter(vec2 pixel) {
                 meetEdge(edge);
             }
         }
-    } else if (!covered && xEnd > gEnd) {
+    } else if (!gCovered && xEnd > gEnd) {
         float edge = edgeOf(readS(cLast) > gBeta, gEnd);
         if (edge >= 0.0) {
             if (edgesFull()) {

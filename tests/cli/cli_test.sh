@@ -66,7 +66,7 @@ expect "graph --dot" 0 "digraph" -- "$bin" graph --dot --size 16x16
 expect "graph defaults to min-max" 0 "minmax scatter" -- "$bin" graph --size 16x16
 expect "--path compute switches every min-max pass" 0 'pass [0-9]+ "minmax tree" compute' -- "$bin" graph --path compute --size 16x16
 expect "--pass-form overrides one pass" 0 'pass [0-9]+ "minmax scatter" compute' -- "$bin" graph --pass-form scatter=compute --size 16x16
-expect "--pass-form keeps the rest fragment" 0 'pass [0-9]+ "minmax level 1" fragment' -- "$bin" graph --pass-form scatter=compute --size 16x16
+expect "--pass-form keeps the rest fragment" 0 'pass [0-9]+ "minmax level 2" fragment' -- "$bin" graph --pass-form scatter=compute --size 16x16
 expect "--pass-form names a pass with two forms" 1 "not a pass with two forms" -- "$bin" graph --pass-form camera=compute --size 16x16
 expect "--pass-form takes fragment or compute" 1 "expected NAME=fragment or NAME=compute" -- "$bin" graph --pass-form tree=gpu --size 16x16
 expect "the default is the balanced preset of minmax" 0 "--quality balanced \(minmax\): slices [0-9]+, columns" -- "$bin" graph --size 16x16

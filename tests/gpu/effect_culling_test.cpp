@@ -86,7 +86,7 @@ TEST_P(UnshadowedMinmax, OnePassGivesTheWalksImage) {
     const bool spot = GetParam().light == scene::LightType::Spot;
     EXPECT_EQ(hasPass(culled, "rectify"), spot) << list(culled);
     EXPECT_EQ(hasPass(culled, "prefix init"), spot) << list(culled);
-    EXPECT_TRUE(hasPass(full, "shadow-map") && hasPass(full, "minmax level 1") &&
+    EXPECT_TRUE(hasPass(full, "shadow-map") && hasPass(full, "minmax level 2") &&
                 hasPass(full, "minmax scatter") && hasPass(full, "epipole march"))
         << list(full);
     expectSameImage(culled, full, boundFromMeasured(GetParam().l1),
@@ -109,7 +109,7 @@ TEST_F(EffectCulling, WithoutGeometryMinmaxIsOnePass) {
     std::erase(volumetric, std::string("camera"));
     std::erase(volumetric, std::string("upload svd tables"));
     EXPECT_EQ(volumetric, std::vector<std::string>{"minmax unshadowed scatter"}) << list(culled);
-    EXPECT_TRUE(hasPass(full, "rectify") && hasPass(full, "minmax level 1")) << list(full);
+    EXPECT_TRUE(hasPass(full, "rectify") && hasPass(full, "minmax level 2")) << list(full);
     expectSameImage(culled, full, boundFromMeasured(0.0), boundFromMeasured(0.0));
 }
 

@@ -5,11 +5,13 @@
 // geometry, the epipole march in every frame). Each frame is asserted to have run the forms
 // asked for, and compared:
 //   - the scatter AOV between the forms;
-//   - the intermediates between the forms: the rectified map S, every level of the tree (only
-//     the texels of the level rectangles: the rest of the atlas is never written, and
+//   - the intermediates between the forms: the rectified map S (level 1 of the atlas, two
+//     columns a texel), every level of the tree (only the texels of the level rectangles: the
+//     rest of the atlas is not written, or, by a spot light's fragment rectify, zero, and
 //     LVP_POISON_MEMORY fills it), T, a spot light's per-row prefix sums;
-//   - against the CPU twin (engine/minmax): the GPU tree equals buildMinmaxTree of the GPU's
-//     own S exactly; the GPU's S matches rectifyShadowMap on the read-back shadow map.
+//   - against the CPU twin (engine/minmax): each GPU texel holds the two children of its node
+//     in buildMinmaxTree of the GPU's own S exactly (tree_atlas.hpp; a lone last child in both
+//     halves); the GPU's S matches rectifyShadowMap on the read-back shadow map.
 //
 // Bounds, measured on lavapipe at 128x96 with the default min-max settings, and why:
 //   - forms: the two forms of a pass run the same GLSL functions; only the prefix sums add in
@@ -178,18 +180,18 @@ std::vector<float> rgb(const FloatImage& image) {
     return out;
 }
 
-/// The (min, max) texels of every tree level's rectangle, level by level, row by row: what
-/// the passes write (the rest of the atlas is never written).
+/// The texels of every tree level's rectangle (levels 1 .. levels - 1), level by level, row
+/// by row: what the passes write.
 std::vector<float> treeTexels(const render::ReadBackImage& atlasImage,
                               const passes::TreeAtlas& atlas, uint32_t slices, size_t levels) {
     std::vector<float> out;
-    for (size_t k = 0; k < levels; ++k) {
+    for (size_t k = 1; k < levels; ++k) {
         for (uint32_t r = 0; r < slices; ++r) {
             for (uint32_t n = 0; n < atlas.width[k]; ++n) {
                 const size_t at =
-                    (size_t(atlas.origin[k].y + r) * atlasImage.width + atlas.origin[k].x + n) * 2;
-                out.push_back(atlasImage.texels[at]);
-                out.push_back(atlasImage.texels[at + 1]);
+                    (size_t(atlas.origin[k].y + r) * atlasImage.width + atlas.origin[k].x + n) * 4;
+                out.insert(out.end(), atlasImage.texels.begin() + long(at),
+                           atlasImage.texels.begin() + long(at + 4));
             }
         }
     }
@@ -197,8 +199,8 @@ std::vector<float> treeTexels(const render::ReadBackImage& atlasImage,
 }
 
 /// The RGBA texels of the columns x slices rectangle at the atlas origin (T).
-std::vector<float> levelZeroTexels(const render::ReadBackImage& image, uint32_t columns,
-                                   uint32_t slices) {
+std::vector<float> columnTexels(const render::ReadBackImage& image, uint32_t columns,
+                                uint32_t slices) {
     std::vector<float> out;
     for (uint32_t r = 0; r < slices; ++r) {
         const size_t row = size_t(r) * image.width * image.channels;
@@ -206,6 +208,49 @@ std::vector<float> levelZeroTexels(const render::ReadBackImage& image, uint32_t 
                    image.texels.begin() + long(row + size_t(columns) * image.channels));
     }
     return out;
+}
+
+/// S from level 1 of the read-back atlas (texel n: S_2n twice, S_2n+1 twice): from the mins
+/// and, second, from the maxes.
+std::vector<minmax::RectifiedMap> gpuRectified(const render::ReadBackImage& atlasImage,
+                                               const minmax::EpipolarSetup& setup) {
+    std::vector<minmax::RectifiedMap> maps(
+        2, minmax::RectifiedMap{.slices = setup.slices, .columns = setup.columns});
+    for (uint32_t r = 0; r < setup.slices; ++r) {
+        for (uint32_t j = 0; j < setup.columns; ++j) {
+            const size_t at = (size_t(r) * atlasImage.width + j / 2) * 4 + (j % 2) * 2;
+            maps[0].s.push_back(atlasImage.texels[at]);
+            maps[1].s.push_back(atlasImage.texels[at + 1]);
+        }
+    }
+    return maps;
+}
+
+/// Texels of the read-back tree that do not hold their node's two children of
+/// buildMinmaxTree(s) exactly (a lone last child in both halves; level 1 checks S itself).
+size_t treeMismatches(const render::ReadBackImage& atlasImage, const passes::TreeAtlas& atlas,
+                      const minmax::RectifiedMap& s) {
+    const minmax::MinmaxTree cpuTree = minmax::buildMinmaxTree(s);
+    EXPECT_EQ(cpuTree.levels, atlas.levels);
+    size_t mismatches = 0;
+    for (size_t k = 1; k < atlas.width.size(); ++k) {
+        const uint32_t below = atlas.width[k - 1];
+        for (uint32_t r = 0; r < s.slices; ++r) {
+            for (uint32_t n = 0; n < atlas.width[k]; ++n) {
+                const auto child = [&](uint32_t m) {
+                    return minmax::minmaxNode(cpuTree, s, r, uint32_t(k - 1),
+                                              std::min(m, below - 1));
+                };
+                const glm::vec4 want(child(2 * n), child(2 * n + 1));
+                const size_t at =
+                    (size_t(atlas.origin[k].y + r) * atlasImage.width + atlas.origin[k].x + n) * 4;
+                for (int c = 0; c < 4; ++c) {
+                    mismatches += want[c] != atlasImage.texels[at + size_t(c)];
+                }
+            }
+        }
+    }
+    return mismatches;
 }
 
 const render::ReadBackImage* find(const render::FrameResult& frame, const std::string& name) {
@@ -236,7 +281,7 @@ TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
         minmax::makeEpipolarSetup(scene, base.width, base.height, base.minmax);
     const passes::TreeAtlas atlas = passes::layoutTreeAtlas(setup.columns, setup.slices);
     const render::ReadBackImage* fragmentTree = find(fragment, "tree");
-    const size_t levels = fragmentTree != nullptr ? atlas.width.size() : 0;
+    const size_t levels = fragmentTree != nullptr ? atlas.width.size() : 0;  // texel levels + 1
 
     for (size_t i = 1; i < frames.size(); ++i) {
         const std::string label = fmt::format("{} vs fragment", forms[i].name);
@@ -255,12 +300,12 @@ TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
             }
             std::vector<float> ta, tb;
             if (std::string(name) == "tree" || std::string(name) == "rectified") {
-                const size_t n = std::string(name) == "tree" ? levels : 1;
+                const size_t n = std::string(name) == "tree" ? levels : 2;  // level 1: S
                 ta = treeTexels(*a, atlas, setup.slices, n);
                 tb = treeTexels(*b, atlas, setup.slices, n);
             } else if (std::string(name) == "rectified-T") {
-                ta = levelZeroTexels(*a, setup.columns, setup.slices);
-                tb = levelZeroTexels(*b, setup.columns, setup.slices);
+                ta = columnTexels(*a, setup.columns, setup.slices);
+                tb = columnTexels(*b, setup.columns, setup.slices);
             } else {
                 ta = a->texels;  // the prefix table is written whole
                 tb = b->texels;
@@ -279,29 +324,12 @@ TEST_P(MinmaxFormsParity, FormsAgreeAndMatchTheCpuTwin) {
     if (rectified == nullptr) {
         return;  // unshadowed point or directional light: nothing rectified
     }
-    minmax::RectifiedMap gpuS{.slices = setup.slices, .columns = setup.columns};
-    for (uint32_t r = 0; r < setup.slices; ++r) {
-        for (uint32_t j = 0; j < setup.columns; ++j) {
-            gpuS.s.push_back(rectified->texels[(size_t(r) * rectified->width + j) * 2]);
-        }
-    }
+    const std::vector<minmax::RectifiedMap> maps = gpuRectified(*rectified, setup);
+    const minmax::RectifiedMap& gpuS = maps[0];
+    EXPECT_EQ(maps[1].s, gpuS.s) << "a level-1 texel half whose min and max differ";
     if (fragmentTree != nullptr) {
-        const minmax::MinmaxTree cpuTree = minmax::buildMinmaxTree(gpuS);
-        ASSERT_EQ(cpuTree.levels, levels);
-        size_t mismatches = 0;
-        for (size_t k = 1; k < levels; ++k) {
-            for (uint32_t r = 0; r < setup.slices; ++r) {
-                for (uint32_t n = 0; n < atlas.width[k]; ++n) {
-                    const glm::vec2 cpu = minmax::minmaxNode(cpuTree, gpuS, r, uint32_t(k), n);
-                    const size_t at = (size_t(atlas.origin[k].y + r) * fragmentTree->width +
-                                       atlas.origin[k].x + n) *
-                                      2;
-                    mismatches +=
-                        cpu.x != fragmentTree->texels[at] || cpu.y != fragmentTree->texels[at + 1];
-                }
-            }
-        }
-        EXPECT_EQ(mismatches, 0u) << "tree nodes that differ from buildMinmaxTree of the GPU's S";
+        EXPECT_EQ(treeMismatches(*fragmentTree, atlas, gpuS), 0u)
+            << "tree texels that differ from buildMinmaxTree of the GPU's S";
     }
     const render::ReadBackImage* shadow = find(fragment, "shadow-map");
     if (shadow == nullptr) {
@@ -334,6 +362,66 @@ INSTANTIATE_TEST_SUITE_P(Shipped, MinmaxFormsParity,
                                            Case{"unshadowed.gltf", false},
                                            Case{"canopy.gltf", false}),
                          [](const auto& p) { return caseName(p.param); });
+
+// Trees of an odd column count, in either form: every texel of the read-back atlas holds its
+// node's two children of buildMinmaxTree of the GPU's own S (a lone last child in both
+// halves), S's halves agree, and the two forms write the same atlas. Point and spot lights
+// (a spot light's fragment rectify covers columns for T, the rest level 1).
+struct TinyTree {
+    const char* scene;
+    uint32_t columns;
+};
+
+std::string tinyName(const TinyTree& c) {
+    return std::filesystem::path(c.scene).stem().string() + "_" + std::to_string(c.columns);
+}
+
+void PrintTo(const TinyTree& c, std::ostream* os) {
+    *os << tinyName(c);
+}
+
+class MinmaxTinyTree : public GpuTest, public ::testing::WithParamInterface<TinyTree> {};
+
+TEST_P(MinmaxTinyTree, TexelsHoldBothChildrenInBothForms) {
+    const TinyTree c = GetParam();
+    const scene::Scene scene = shipped(c.scene);
+    render::Renderer renderer(context(), scene);
+    std::vector<std::vector<float>> written;
+    for (const PassForm form : {PassForm::Fragment, PassForm::Compute}) {
+        const std::string label = form == PassForm::Fragment ? "fragment" : "compute";
+        render::RenderSettings s = settingsFor({c.scene, true}, MinmaxForms::all(form));
+        s.width = 32;
+        s.height = 24;
+        s.minmax.columns = c.columns;
+        s.minmax.slices = 5;
+        const render::FrameResult frame = renderer.render(s);
+        expectForms(frame, MinmaxForms::all(form), label);
+        EXPECT_EQ(countNonFinite(frame.image), 0u) << label << ": NaN or Inf";
+        const minmax::EpipolarSetup setup =
+            minmax::makeEpipolarSetup(scene, s.width, s.height, s.minmax);
+        ASSERT_EQ(setup.columns, c.columns);
+        const passes::TreeAtlas atlas = passes::layoutTreeAtlas(setup.columns, setup.slices);
+        const render::ReadBackImage* rectified = find(frame, "rectified");
+        const render::ReadBackImage* tree = find(frame, "tree");
+        ASSERT_TRUE(rectified != nullptr && tree != nullptr) << label;
+        const std::vector<minmax::RectifiedMap> maps = gpuRectified(*rectified, setup);
+        EXPECT_EQ(maps[1].s, maps[0].s) << label << ": a level-1 half whose min and max differ";
+        // Not all lit or all dark: a row with both, so that merges choose.
+        EXPECT_NE(*std::min_element(maps[0].s.begin(), maps[0].s.end()),
+                  *std::max_element(maps[0].s.begin(), maps[0].s.end()))
+            << label;
+        EXPECT_EQ(treeMismatches(*tree, atlas, maps[0]), 0u) << label;
+        written.push_back(treeTexels(*tree, atlas, setup.slices, atlas.width.size()));
+    }
+    EXPECT_EQ(written[0], written[1]) << "the forms wrote different trees";
+}
+
+INSTANTIATE_TEST_SUITE_P(OddColumns, MinmaxTinyTree,
+                         ::testing::Values(TinyTree{"window_room.gltf", 7},
+                                           TinyTree{"window_room.gltf", 13},
+                                           TinyTree{"colonnade.gltf", 7},
+                                           TinyTree{"colonnade.gltf", 13}),
+                         [](const auto& p) { return tinyName(p.param); });
 
 }  // namespace
 }  // namespace vs::test

@@ -230,7 +230,7 @@ bool runs(const std::string& graph, const std::string& pass) {
 
 TEST_F(Minmax, GraphHoldsOnlyThePassesEachSceneNeeds) {
     const std::string colonnade = graphOf("colonnade.gltf");  // spot, epipole off screen
-    EXPECT_TRUE(runs(colonnade, "rectify") && runs(colonnade, "minmax level 1") &&
+    EXPECT_TRUE(runs(colonnade, "rectify") && runs(colonnade, "minmax level 2") &&
                 runs(colonnade, "prefix init") && runs(colonnade, "minmax scatter"))
         << colonnade;
     EXPECT_FALSE(runs(colonnade, "epipole march")) << colonnade;

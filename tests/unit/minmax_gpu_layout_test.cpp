@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 #include "minmax/epipolar_setup.hpp"
@@ -19,56 +20,81 @@ namespace {
 using vs::passes::GpuTables;
 using vs::passes::TreeAtlas;
 
-// Level k's origin as shaders/minmax/scatter.glsl computes it from the node size 2^k.
+// Level k's origin as shaders/minmax/minmax.glsl computes it from the node size 2^k.
 glm::vec2 shaderOrigin(const TreeAtlas& a, uint32_t level) {
-    const float size = std::exp2(float(level));
-    return size > 1.5f ? glm::vec2(a.formula.x - a.formula.y / size, a.formula.z) : glm::vec2(0);
+    const float inverseSize = std::exp2(-float(level));
+    return glm::vec2(a.formula.x - a.formula.y * inverseSize, 0.0f);
 }
 
 void expectTreeFits(uint32_t columns, uint32_t slices) {
     SCOPED_TRACE(testing::Message() << columns << " columns, " << slices << " slices");
     const TreeAtlas a = vs::passes::layoutTreeAtlas(columns, slices);
     ASSERT_EQ(a.width.size(), a.origin.size());
+    ASSERT_GE(a.width.size(), 2u) << "level 1 is always there: S lives in it";
     EXPECT_EQ(a.width.front(), columns);
     EXPECT_EQ(a.width.back(), 1u);
+    EXPECT_EQ(a.levels, columns == 1 ? 1u : uint32_t(a.width.size()));
+    // The origins of levels >= 1 start with level 1 at x = 0; each level is half as wide in
+    // texels as the one below (two children a texel), ceil(columns / 2^k).
+    EXPECT_EQ(a.origin[1], glm::uvec2(0));
     EXPECT_LE(a.atlasWidth, 4096u);
-    EXPECT_LE(a.atlasHeight, 4096u);
-    for (uint32_t k = 0; k < a.width.size(); ++k) {
-        if (k > 0) {
-            EXPECT_EQ(a.width[k], (a.width[k - 1] + 1) / 2) << "level " << k;
-        }
+    EXPECT_EQ(a.atlasHeight, slices);
+    EXPECT_GE(a.atlasWidth, columns) << "a spot light's fragment rectify covers columns";
+    for (uint32_t k = 1; k < a.width.size(); ++k) {
+        EXPECT_EQ(a.width[k], (columns + (1u << k) - 1) >> k) << "level " << k;
+        EXPECT_EQ(a.width[k], (a.width[k - 1] + 1) / 2) << "level " << k;
         EXPECT_EQ(glm::vec2(a.origin[k]), shaderOrigin(a, k)) << "level " << k;
         EXPECT_LE(a.origin[k].x + a.width[k], a.atlasWidth) << "level " << k;
-        EXPECT_LE(a.origin[k].y + slices, a.atlasHeight) << "level " << k;
-        // No two levels share a texel.
-        for (uint32_t j = 0; j < k; ++j) {
-            const bool sameBand = a.origin[j].y == a.origin[k].y;
+        // No two levels share a texel (one band of rows: apart along x).
+        for (uint32_t j = 1; j < k; ++j) {
             const bool apart = a.origin[j].x + a.width[j] <= a.origin[k].x ||
                                a.origin[k].x + a.width[k] <= a.origin[j].x;
-            EXPECT_TRUE(!sameBand || apart) << "levels " << j << " and " << k << " overlap";
+            EXPECT_TRUE(apart) << "levels " << j << " and " << k << " overlap";
         }
     }
 }
 
 TEST(MinmaxTreeAtlas, EveryLevelFitsWithoutOverlapAndTheShaderFindsIt) {
-    for (uint32_t columns : {1u, 2u, 3u, 7u, 64u, 1000u, 1023u, 1024u, 1025u, 2048u}) {
+    for (uint32_t columns : {1u, 2u, 3u, 4u, 7u, 13u, 64u, 1000u, 1023u, 1024u, 1025u, 2048u}) {
         expectTreeFits(columns, 1024);
     }
     for (uint32_t columns : {2049u, 3000u, 4095u, 4096u}) {
-        expectTreeFits(columns, 2048);  // the levels go to a second band of rows
+        expectTreeFits(columns, 4096);  // one band of rows: every slice count fits
     }
+}
+
+TEST(MinmaxTreeAtlas, SmallTreesHaveTheWidthsAndOriginsOfTheFormula) {
+    // 13 columns: W = 16, levels 1 .. 4 of 7, 4, 2, 1 texels at x = 0, 8, 12, 14.
+    const TreeAtlas a = vs::passes::layoutTreeAtlas(13, 3);
+    EXPECT_EQ(a.levels, 5u);
+    EXPECT_EQ(a.width, (std::vector<uint32_t>{13, 7, 4, 2, 1}));
+    const std::vector<glm::uvec2> origins{{0, 0}, {0, 0}, {8, 0}, {12, 0}, {14, 0}};
+    EXPECT_EQ(a.origin, origins);
+    EXPECT_EQ(a.atlasWidth, 15u);
+    EXPECT_EQ(a.atlasHeight, 3u);
+    // One column: no level above S, but a level-1 texel to hold it.
+    const TreeAtlas one = vs::passes::layoutTreeAtlas(1, 2);
+    EXPECT_EQ(one.levels, 1u);
+    EXPECT_EQ(one.width, (std::vector<uint32_t>{1, 1}));
+    EXPECT_EQ(one.atlasWidth, 1u);
 }
 
 TEST(MinmaxTreeAtlas, RefusesATreeAboveTheTextureLimitNamingTheFields) {
     try {
-        vs::passes::layoutTreeAtlas(3000, 4096);
-        FAIL() << "a 4096 x 8192 atlas was accepted";
+        vs::passes::layoutTreeAtlas(3000, 4097);
+        FAIL() << "a tree of 4097 rows was accepted";
     } catch (const vs::Error& e) {
         const std::string message = e.what();
-        EXPECT_EQ(e.field(), "minmax.columns") << message;
-        EXPECT_EQ(e.value(), "3000") << message;
-        EXPECT_NE(message.find("minmax.slices = 4096"), std::string::npos) << message;
+        EXPECT_EQ(e.field(), "minmax.slices") << message;
+        EXPECT_EQ(e.value(), "4097") << message;
     }
+    EXPECT_THROW(vs::passes::layoutTreeAtlas(4097, 16), vs::Error);
+    EXPECT_THROW(vs::passes::layoutTreeAtlas(0, 16), vs::Error);
+    // 4095 columns x 4096 slices, which the old layout (S beside the levels, or the levels in
+    // a second band) refused, fits: the atlas is 4096 x 4096.
+    const TreeAtlas largest = vs::passes::layoutTreeAtlas(4095, 4096);
+    EXPECT_EQ(largest.atlasWidth, 4095u);
+    EXPECT_EQ(largest.atlasHeight, 4096u);
 }
 
 // Lane group sum as the traversal forms it: the four lanes of texel (bColumn, bRow) of a packed

@@ -1,6 +1,7 @@
 // The min-max mipmap and its stackless traversal on synthetic rows: node values against brute
-// force, lit runs equal to the brute-force lit set for any width, iteration counts within
-// (segments and transitions) * log2(W), and the bound-hit march.
+// force, lit runs equal to the brute-force lit set for any width, node counts within
+// (segments and transitions) * log2(W), the bound-hit march, and the reads of the GPU's
+// texels of two children (an iteration visiting two nodes, meeting two edges).
 
 #include <gtest/gtest.h>
 
@@ -174,7 +175,7 @@ TEST(MinmaxTraversal, BoundHitMarchFinishesTheRay) {
     EXPECT_GT(hits, 0);
 }
 
-TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostTwoReads) {
+TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostOneRead) {
     std::mt19937 rng(1);
     const uint32_t width = 1000;
     const RectifiedMap m = syntheticMap(width, 2, rng);  // row 0 all 3.1, row 1 all 0
@@ -182,15 +183,54 @@ TEST(MinmaxTraversal, AllLitAndAllDarkRowsCostTwoReads) {
     vs::minmax::TraversalResult result;
     EXPECT_EQ(traverse(tree, m, 0, 1.0f, 999.5f, 512, 64, &result),
               (std::vector<LitRun>{{0.0f, 999.5f}}));
-    EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
+    // [0, 512) and [512, 1024), which holds the end: two nodes, one texel (their parent's).
+    EXPECT_EQ(result.iterations, 2u);
+    EXPECT_EQ(result.reads, 1u);
+    EXPECT_EQ(result.pairedNodes, 1u);
     EXPECT_EQ(result.runs, 1u);
-    // [512, 1024) is read right after its left sibling: a texel of both would have held it.
-    EXPECT_EQ(result.siblingReads, result.iterations - 1);
     EXPECT_TRUE(traverse(tree, m, 1, 1.0f, 999.5f, 512, 64, &result).empty());
     EXPECT_EQ(result.runs, 0u);
-    EXPECT_LE(result.iterations, 2u);  // [0, 512) and [512, 1024), which holds the end
+    EXPECT_EQ(result.iterations, 2u);
+    EXPECT_EQ(result.reads, 1u);
     EXPECT_TRUE(traverse(tree, m, 0, 1.0f, 0.0f, 512, 64, &result).empty());
     EXPECT_EQ(result.iterations, 0u);
+    EXPECT_EQ(result.reads, 0u);
+    // The bound counts nodes: with room for one, the sibling is left to the march.
+    EXPECT_EQ(traverse(tree, m, 0, 1.0f, 999.5f, 1, 64, &result),
+              (std::vector<LitRun>{{0.0f, 999.5f}}));
+    EXPECT_TRUE(result.boundHit);
+    EXPECT_EQ(result.iterations, 1u);
+    EXPECT_EQ(result.pairedNodes, 0u);
+}
+
+// A row built so that one texel read gives two edges (a shadowed left child closing the run
+// its lit sibling then opens again) and the shader's edge buffer (scatter.glsl) ends a round
+// at seven edges: [0, 2) lit (one edge: open), then columns 2 .. 15 alternating shadowed and
+// lit, two edges a texel of level 1, so that seven wait after columns 2 .. 7.
+TEST(MinmaxTraversal, ATexelGivesTwoEdgesAndARoundEndsAtSeven) {
+    RectifiedMap m;
+    m.columns = 16;
+    m.slices = 1;
+    for (uint32_t j = 0; j < m.columns; ++j) {
+        m.s.push_back(j < 2 || j % 2 == 1 ? 2.0f : 0.5f);
+    }
+    const MinmaxTree tree = vs::minmax::buildMinmaxTree(m);
+    vs::minmax::TraversalResult result;
+    const std::vector<LitRun> runs = traverse(tree, m, 0, 1.0f, 16.0f, 1024, 64, &result);
+    ASSERT_EQ(runs, bruteForce(m, 0, 1.0f, 16.0f));
+    ASSERT_EQ(runs.size(), 8u);  // [0, 2), [3, 4), ..., [13, 14), [15, 16)
+    EXPECT_FALSE(result.boundHit);
+    // Texels: [0, 8)'s, [0, 4)'s, [0, 2)'s (with [2, 4)), that of columns 2 and 3, [4, 8)'s,
+    // [4, 6)'s, columns 4 and 5, [6, 8)'s, columns 6 and 7: nine, and eight the same way for
+    // [8, 15) (column 14's right sibling is past c_end = 15), then the partial column's S.
+    EXPECT_EQ(result.reads, 18u);
+    EXPECT_EQ(result.pairedNodes, 7u);  // [2, 4) after [0, 2), and six columns after theirs
+    EXPECT_EQ(result.iterations, result.reads + result.pairedNodes);
+    // Seven edges wait after column 7 (one for [0, 2), two a texel of columns since), with no
+    // room for fewer than two before: a round of seven; seven again when the loop ends after
+    // column 14; then the last round (the partial column's open edge).
+    EXPECT_EQ(result.oddRounds, 2u);
+    EXPECT_EQ(result.edgeRounds, 3u);
 }
 
 }  // namespace

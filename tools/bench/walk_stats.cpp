@@ -1,13 +1,14 @@
 // volshadow-walk-stats: where the min-max walk's time goes, per pixel (issue 12, "find where
 // the time goes"). For each scene it runs the CPU twin of the GPU passes (engine/minmax, in
 // float as the shaders) on a shadow map and surface distances traced on the CPU, and counts
-// per traversed pixel: the tree nodes the walk reads, the lit runs it finds (two edges each;
-// the shader's walk reads its tables once per eight edges, a "round"), and what a SIMD group
-// of eight lanes pays: every lane of a group runs as many loop iterations as its longest walk,
-// so the group's cost is eight times its maximum. Groups are eight pixels in a row (a compute
-// form's 8x8 workgroup, lane by lane) and 4x2 blocks (the fragment rasteriser's). And the reads
-// a tree texel holding both children of a node would save: reads of a node right after its left
-// sibling's. A program to
+// per traversed pixel: the tree texels the walk reads (one an iteration of the shader's loop;
+// a texel holds a node's two children, so an iteration visits one or two nodes), the nodes it
+// visits, the lit runs it finds (two edges each; the shader's walk reads its tables once per
+// round of seven or eight edges), and what a SIMD group of eight lanes pays: every lane of a
+// group runs as many loop iterations as its longest walk, so the group's cost is eight times
+// its maximum. Groups are eight pixels in a row (a compute form's 8x8 workgroup, lane by lane)
+// and 4x2 blocks (the fragment rasteriser's). And the nodes taken from the texel read for
+// their left sibling: the reads a texel of one node would have taken besides. A program to
 // run by hand (docs/results.md, "Where the walk's time goes"), not a test.
 
 #include <algorithm>
@@ -42,10 +43,10 @@ struct Options {
     minmax::MinmaxSettings minmax;
 };
 
-// Per pixel: node reads (0 for a pixel that is marched instead) and lit runs.
+// Per pixel: texel reads (0 for a pixel that is marched instead), nodes, lit runs, rounds.
 struct PixelWalks {
     uint32_t width = 0, height = 0;
-    std::vector<uint32_t> reads, runs, siblingReads;
+    std::vector<uint32_t> reads, nodes, runs, paired, rounds, oddRounds;
     std::vector<bool> traversed;
     size_t marched = 0;
 };
@@ -58,8 +59,11 @@ PixelWalks walkEveryPixel(const scene::Scene& scene, uint32_t width, uint32_t he
     w.width = width;
     w.height = height;
     w.reads.assign(size_t{width} * height, 0);
+    w.nodes.assign(w.reads.size(), 0);
     w.runs.assign(w.reads.size(), 0);
-    w.siblingReads.assign(w.reads.size(), 0);
+    w.paired.assign(w.reads.size(), 0);
+    w.rounds.assign(w.reads.size(), 0);
+    w.oddRounds.assign(w.reads.size(), 0);
     w.traversed.assign(w.reads.size(), false);
     for (uint32_t y = 0; y < height; ++y) {
         for (uint32_t x = 0; x < width; ++x) {
@@ -74,9 +78,12 @@ PixelWalks walkEveryPixel(const scene::Scene& scene, uint32_t width, uint32_t he
             minmax::TraversalResult walk;
             (void)minmax::minmaxPixel(scene, frame, s, vf, float(hit ? *hit : far), &walk);
             const size_t i = size_t{y} * width + x;
-            w.reads[i] = walk.iterations;
+            w.reads[i] = walk.reads;
+            w.nodes[i] = walk.iterations;
             w.runs[i] = walk.runs;
-            w.siblingReads[i] = walk.siblingReads;
+            w.paired[i] = walk.pairedNodes;
+            w.rounds[i] = walk.edgeRounds;
+            w.oddRounds[i] = walk.oddRounds;
             w.traversed[i] = true;
         }
     }
@@ -107,7 +114,7 @@ double paidPerLane(const PixelWalks& w, uint32_t gw, uint32_t gh) {
 
 std::string row(const std::string& name, const PixelWalks& w, double traceSeconds) {
     size_t traversed = 0;
-    double reads = 0.0, edges = 0.0, rounds = 0.0, siblings = 0.0;
+    double reads = 0.0, nodes = 0.0, edges = 0.0, rounds = 0.0, paired = 0.0, odd = 0.0;
     std::vector<uint32_t> sorted;
     for (size_t i = 0; i < w.reads.size(); ++i) {
         if (!w.traversed[i]) {
@@ -115,9 +122,11 @@ std::string row(const std::string& name, const PixelWalks& w, double traceSecond
         }
         ++traversed;
         reads += w.reads[i];
-        siblings += w.siblingReads[i];
+        nodes += w.nodes[i];
+        paired += w.paired[i];
         edges += 2.0 * w.runs[i];
-        rounds += double(2 * w.runs[i] / 8 + 1);  // scatter.glsl: a round ends at 8 edges
+        rounds += w.rounds[i];
+        odd += w.oddRounds[i];
         sorted.push_back(w.reads[i]);
     }
     std::sort(sorted.begin(), sorted.end());
@@ -128,12 +137,12 @@ std::string row(const std::string& name, const PixelWalks& w, double traceSecond
         return sorted.empty() ? 0u : sorted[std::min(sorted.size() - 1, size_t(q * sorted.size()))];
     };
     return fmt::format(
-        "| {} | {} ({:.1f}%) | {:.1f} | {} / {} / {} | {:.1f} | {:.2f} | {:.1f} ({:.2f}x) | {:.1f} "
-        "({:.2f}x) | {:.1f} ({:.0f}%) | {:.0f} s |\n",
+        "| {} | {} ({:.1f}%) | {:.1f} | {} / {} / {} | {:.1f} | {:.1f} | {:.2f} | {:.3f} | {:.1f} "
+        "({:.2f}x) | {:.1f} ({:.2f}x) | {:.1f} ({:.0f}%) | {:.0f} s |\n",
         name, w.marched, 100.0 * double(w.marched) / double(w.reads.size()), mean, at(0.5),
-        at(0.95), sorted.empty() ? 0u : sorted.back(), edges / n, rounds / n, rowPaid,
-        mean > 0 ? rowPaid / mean : 0.0, blockPaid, mean > 0 ? blockPaid / mean : 0.0, siblings / n,
-        reads > 0 ? 100.0 * siblings / reads : 0.0, traceSeconds);
+        at(0.95), sorted.empty() ? 0u : sorted.back(), nodes / n, edges / n, rounds / n, odd / n,
+        rowPaid, mean > 0 ? rowPaid / mean : 0.0, blockPaid, mean > 0 ? blockPaid / mean : 0.0,
+        paired / n, nodes > 0 ? 100.0 * paired / nodes : 0.0, traceSeconds);
 }
 
 int run(const Options& o) {
@@ -145,10 +154,11 @@ int run(const Options& o) {
     std::string out = fmt::format(
         "Walk statistics at {}x{}, shadow map {} (traced on the CPU), slices {}, columns {}, "
         "terms {}, outer column ratio {}\n\n"
-        "| scene | marched pixels | node reads a pixel | median / p95 / max | edges a pixel | "
-        "rounds a pixel | paid a lane, 8x1 groups | paid a lane, 4x2 groups | sibling reads a "
-        "pixel | map trace |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        "| scene | marched pixels | texel reads a pixel | median / p95 / max | nodes a pixel | "
+        "edges a pixel | rounds a pixel | rounds of seven edges a pixel | paid a lane, 8x1 "
+        "groups | paid a lane, 4x2 groups | nodes from a sibling's texel a pixel (of the "
+        "nodes) | map trace |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
         width, height, o.shadowSize, o.minmax.slices, o.minmax.columns, o.minmax.terms,
         o.minmax.outerColumnRatio);
     for (const std::string& name : o.scenes) {
@@ -181,8 +191,9 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     Options o;
     CLI::App app{
-        "volshadow-walk-stats: per traversed pixel, the min-max walk's node reads, lit runs and "
-        "rounds, and what a SIMD group of eight lanes pays for its longest walk, from the CPU "
+        "volshadow-walk-stats: per traversed pixel, the min-max walk's texel reads, nodes, lit "
+        "runs and rounds, and what a SIMD group of eight lanes pays for its longest walk, from the "
+        "CPU "
         "twin of the GPU passes on a CPU-traced shadow map. Prints a markdown table."};
     app.add_option("scenes", o.scenes, "shipped scene names or .gltf paths")->capture_default_str();
     app.add_option("--scenes-dir", o.scenesDir, "folder of the shipped scenes")

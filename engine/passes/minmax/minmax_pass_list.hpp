@@ -19,7 +19,10 @@ struct Env {
     const MinmaxState& minmax;
 };
 
-/// A compute pass reading and writing one storage image (the tree levels next to S).
+/// The tree atlas's texels: a node's two children, (min, max) each (tree_atlas.hpp).
+inline constexpr VkFormat kTreeFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
+/// A compute pass reading and writing one storage image (the tree levels above level 1).
 extern const fg::Access kStorageReadWriteCompute;
 
 /// Sampled reads in the stage of `form`.
@@ -34,13 +37,14 @@ const vk::Pipeline& pipelineFor(const Env& env, const std::string& shader, fg::P
                                     VK_FORMAT_R32G32B32A32_SFLOAT});
 
 struct RectifyOutputs {
-    fg::ImageHandle tree;  ///< "minmax-tree" with level 0 (S) written
+    fg::ImageHandle tree;  ///< "minmax-tree" with level 1 (S, two columns a texel) written
     fg::ImageHandle t;     ///< "rectified-T" (spot lights), else invalid
 };
 RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle shadowMap,
                           fg::PassForm form);
 
-/// Every level of the tree into `tree` (level 0 written); returns its last version.
+/// Every level of the tree above level 1 into `tree` (level 1 written); returns its last
+/// version.
 fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle tree,
                         fg::PassForm form);
 

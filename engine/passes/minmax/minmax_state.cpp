@@ -81,7 +81,7 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     const uint32_t coarse = (setup.columns + frame.prefixStride - 1) / frame.prefixStride;
     u.prefixStride = float(frame.prefixStride);
     u.prefixWidth = float(coarse + 1);
-    u.levels = float(atlas.width.size());
+    u.levels = float(atlas.levels);
     u.atlasWidth = float(atlas.atlasWidth);
     u.directional = setup.directional ? 1.0f : 0.0f;
     u.textured = frame.textured ? 1.0f : 0.0f;
@@ -98,7 +98,6 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     }
     u.treeA = atlas.formula.x;
     u.treeB = atlas.formula.y;
-    u.treeY = atlas.formula.z;
     u.inverseAtlas = glm::vec2(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight));
     return u;
 }

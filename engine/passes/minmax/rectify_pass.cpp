@@ -1,5 +1,5 @@
-// "rectify": S[alpha, column] as level 0 of the tree atlas, and T for spot lights
-// (shaders/minmax/rectify.glsl, both forms).
+// "rectify": S[alpha, column] as level 1 of the tree atlas (two columns a texel), and T for
+// spot lights (shaders/minmax/rectify.glsl, both forms).
 #include "core/error.hpp"
 #include "passes/minmax/minmax_pass_list.hpp"
 
@@ -37,9 +37,9 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
     const bool compute = form == fg::PassForm::Compute;
     RectifyOutputs out;
     graph.addPass("rectify", form, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        const fg::ImageHandle tree = b.create("minmax-tree", {.width = atlas.atlasWidth,
-                                                              .height = atlas.atlasHeight,
-                                                              .format = VK_FORMAT_R32G32_SFLOAT});
+        const fg::ImageHandle tree = b.create(
+            "minmax-tree",
+            {.width = atlas.atlasWidth, .height = atlas.atlasHeight, .format = kTreeFormat});
         fg::ImageHandle t;
         if (state.textured) {
             t = b.create("rectified-T", {.width = atlas.atlasWidth, .height = atlas.atlasHeight});
@@ -61,10 +61,11 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
         const std::string shader =
             shaderFor(rectifyShader(env.resources.scene, env.resources.shadowed), form);
         const uint32_t columns = state.setup.columns;
+        const uint32_t levelOne = atlas.width[1];
         const uint32_t slices = state.setup.slices;
-        return [env, shader, form, compute, shadowMap, tree, t, columns,
+        return [env, shader, form, compute, shadowMap, tree, t, columns, levelOne,
                 slices](fg::PassContext& ctx) {
-            std::vector<VkFormat> formats{VK_FORMAT_R32G32_SFLOAT};
+            std::vector<VkFormat> formats{kTreeFormat};
             if (t.valid()) {
                 formats.push_back(VK_FORMAT_R32G32B32A32_SFLOAT);
             }
@@ -79,16 +80,17 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
             }
             VkCommandBuffer cmd = ctx.commandBuffer();
             if (compute) {
-                writes.storageImage("levelZeroImage", ctx.image(tree).view);
+                writes.storageImage("levelOneImage", ctx.image(tree).view);
                 if (t.valid()) {
                     writes.storageImage("lightFactorImage", ctx.image(t).view);
                 }
                 writes.bindAndPush(cmd);
-                pipeline.dispatchCovering(cmd, columns, slices);  // level 0's rectangle
+                pipeline.dispatchCovering(cmd, levelOne, slices);  // level 1's rectangle
                 return;
             }
             writes.bindAndPush(cmd);
-            const VkRect2D scissor{{0, 0}, {columns, slices}};  // level 0's rectangle
+            // Level 1's rectangle; with T every column's (the fragment writes T of its own).
+            const VkRect2D scissor{{0, 0}, {t.valid() ? columns : levelOne, slices}};
             vkCmdSetScissor(cmd, 0, 1, &scissor);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         };

@@ -11,32 +11,29 @@ TreeAtlas layoutTreeAtlas(uint32_t columns, uint32_t slices) {
     if (columns == 0 || slices == 0 || columns > dx9::kMaxImageSide) {
         fail("layoutTreeAtlas: {} columns x {} slices", columns, slices);
     }
+    if (slices > dx9::kMaxImageSide) {
+        failField("minmax.slices", slices,
+                  "the min-max tree needs a texture of {} rows, above the {} a DX9-class texture "
+                  "allows",
+                  slices, dx9::kMaxImageSide);
+    }
     TreeAtlas a;
     a.width = {columns};
-    while (a.width.back() > 1) {
+    while (a.width.back() > 1 || a.width.size() < 2) {
         a.width.push_back((a.width.back() + 1) / 2);
     }
+    a.levels = columns == 1 ? 1 : uint32_t(a.width.size());
     uint32_t w = 1;
     while (w < columns) {
         w *= 2;
     }
-    const bool beside = 2 * w <= dx9::kMaxImageSide;
-    a.formula = beside ? glm::vec3(2.0f * float(w), 2.0f * float(w), 0.0f)
-                       : glm::vec3(float(w), 2.0f * float(w), float(slices));
-    a.atlasHeight = beside ? slices : 2 * slices;
-    if (a.atlasHeight > dx9::kMaxImageSide) {
-        failField("minmax.columns", columns,
-                  "with minmax.slices = {} the min-max tree needs a {} x {} texture, above the {} "
-                  "a DX9-class texture allows; lower minmax.columns to 2048 or minmax.slices to "
-                  "2048",
-                  slices, w, a.atlasHeight, dx9::kMaxImageSide);
-    }
+    a.formula = glm::vec2(float(w), 2.0f * float(w));
+    a.atlasHeight = slices;
     a.origin.assign(a.width.size(), glm::uvec2(0));
     a.atlasWidth = columns;
     for (size_t k = 1; k < a.width.size(); ++k) {
         const uint32_t size = 1u << k;
-        a.origin[k] =
-            glm::uvec2(uint32_t(a.formula.x) - uint32_t(a.formula.y) / size, uint32_t(a.formula.z));
+        a.origin[k] = glm::uvec2(w - 2 * w / size, 0);
         a.atlasWidth = std::max(a.atlasWidth, a.origin[k].x + a.width[k]);
     }
     return a;

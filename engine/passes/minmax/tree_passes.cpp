@@ -1,6 +1,7 @@
-// The per-row min-max tree. Fragment form: "minmax level k" for k = 1 .. levels-1, ping-pong
-// between "minmax-tree" (even levels) and "minmax-odd-levels", then "minmax merge" copies the
-// odd levels over (minmax_level.frag, minmax_merge.frag). Compute form: "minmax tree", one
+// The per-row min-max tree above level 1 (which rectify writes), texels holding a node's two
+// children (tree_atlas.hpp). Fragment form: "minmax level k" for k = 2 .. levels-1, ping-pong
+// between "minmax-tree" (odd levels) and "minmax-even-levels", then "minmax merge" copies the
+// even levels over (minmax_level.frag, minmax_merge.frag). Compute form: "minmax tree", one
 // dispatch, a workgroup a row, every level through workgroup memory (minmax_tree.comp).
 #include <fmt/format.h>
 
@@ -36,23 +37,23 @@ fg::ImageHandle addTreeCompute(fg::FrameGraph& graph, const Env& env, fg::ImageH
 
 }  // namespace
 
-fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle level0,
+fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle levelOne,
                         fg::PassForm form) {
     const TreeAtlas& atlas = env.minmax.frame().atlas;
     const uint32_t slices = env.minmax.frame().setup.slices;
-    const size_t levels = atlas.width.size();
-    if (levels <= 1) {
-        return level0;
+    const size_t levels = atlas.width.size();  // texel levels 1 .. levels - 1
+    if (levels <= 2) {
+        return levelOne;
     }
     if (form == fg::PassForm::Compute) {
-        return addTreeCompute(graph, env, level0);
+        return addTreeCompute(graph, env, levelOne);
     }
     const fg::Access& sampled = fg::access::kSampledFragment;
     const fg::ImageDesc atlasDesc{
-        .width = atlas.atlasWidth, .height = atlas.atlasHeight, .format = VK_FORMAT_R32G32_SFLOAT};
-    // tree[0] ends up holding S and every level; tree[1] holds the odd levels on their way.
-    fg::ImageHandle tree[2] = {level0, {}};
-    for (size_t k = 1; k < levels; ++k) {
+        .width = atlas.atlasWidth, .height = atlas.atlasHeight, .format = kTreeFormat};
+    // tree[1] ends up holding every level; tree[0] holds the even levels on their way.
+    fg::ImageHandle tree[2] = {{}, levelOne};
+    for (size_t k = 2; k < levels; ++k) {
         const size_t parity = k % 2;
         graph.addPass(
             fmt::format("minmax level {}", k), fg::PassForm::Fragment,
@@ -61,7 +62,7 @@ fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle l
                 b.read(source, sampled);
                 const bool first = !tree[parity].valid();
                 if (first) {
-                    tree[parity] = b.create("minmax-odd-levels", atlasDesc);
+                    tree[parity] = b.create("minmax-even-levels", atlasDesc);
                 }
                 tree[parity] =
                     // First use: nothing to keep (no texel outside a level's rectangle is read).
@@ -76,7 +77,7 @@ fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle l
                 return [env, source, params, origin, width, slices](fg::PassContext& ctx) {
                     const vk::Pipeline& pipeline = env.resources.pipelines.graphics(
                         {.fragmentShader = "minmax/minmax_level.frag",
-                         .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
+                         .colorFormats = {kTreeFormat},
                          .pushConstantBytes = sizeof(MinmaxLevelParams)});
                     vk::ShaderWrites writes(pipeline);
                     writes.sampled("previous", ctx.image(source).view, env.resources.nearest);
@@ -89,28 +90,28 @@ fg::ImageHandle addTree(fg::FrameGraph& graph, const Env& env, fg::ImageHandle l
             });
     }
     graph.addPass("minmax merge", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        const fg::ImageHandle odd = tree[1];
-        b.read(odd, sampled);
-        tree[0] = b.writeColor(tree[0], 0, fg::LoadOp::Load);
+        const fg::ImageHandle even = tree[0];
+        b.read(even, sampled);
+        tree[1] = b.writeColor(tree[1], 0, fg::LoadOp::Load);
         const MinmaxMergeParams size{
             .size = glm::vec4(float(atlas.atlasWidth), float(atlas.atlasHeight), 0.0f, 0.0f)};
-        return [env, atlas, odd, size, slices](fg::PassContext& ctx) {
+        return [env, atlas, even, size, slices](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline =
                 env.resources.pipelines.graphics({.fragmentShader = "minmax/minmax_merge.frag",
-                                                  .colorFormats = {VK_FORMAT_R32G32_SFLOAT},
+                                                  .colorFormats = {kTreeFormat},
                                                   .pushConstantBytes = sizeof(MinmaxMergeParams)});
             vk::ShaderWrites writes(pipeline);
-            writes.sampled("oddLevels", ctx.image(odd).view, env.resources.nearest);
+            writes.sampled("evenLevels", ctx.image(even).view, env.resources.nearest);
             VkCommandBuffer cmd = ctx.commandBuffer();
             writes.bindAndPush(cmd);
             pipeline.pushConstants(cmd, size);
-            for (size_t k = 1; k < atlas.width.size(); k += 2) {  // each odd level
+            for (size_t k = 2; k < atlas.width.size(); k += 2) {  // each even level
                 setScissor(cmd, atlas.origin[k], atlas.width[k], slices);
                 vkCmdDraw(cmd, 3, 1, 0, 0);
             }
         };
     });
-    return tree[0];
+    return tree[1];
 }
 
 }  // namespace vs::passes::minmax_pass
