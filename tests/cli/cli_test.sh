@@ -66,7 +66,7 @@ expect "graph --dot" 0 "digraph" -- "$bin" graph --dot --size 16x16
 expect "graph defaults to min-max" 0 "minmax scatter" -- "$bin" graph --size 16x16
 expect "--path compute switches every min-max pass" 0 'pass [0-9]+ "minmax tree" compute' -- "$bin" graph --path compute --size 16x16
 expect "--pass-form overrides one pass" 0 'pass [0-9]+ "minmax scatter" compute' -- "$bin" graph --pass-form scatter=compute --size 16x16
-expect "--pass-form keeps the rest fragment" 0 'pass [0-9]+ "minmax level 1" fragment' -- "$bin" graph --pass-form scatter=compute --size 16x16
+expect "--pass-form keeps the rest fragment" 0 'pass [0-9]+ "minmax level 2" fragment' -- "$bin" graph --pass-form scatter=compute --size 16x16
 expect "--pass-form names a pass with two forms" 1 "not a pass with two forms" -- "$bin" graph --pass-form camera=compute --size 16x16
 expect "--pass-form takes fragment or compute" 1 "expected NAME=fragment or NAME=compute" -- "$bin" graph --pass-form tree=gpu --size 16x16
 expect "the default is the balanced preset of minmax" 0 "--quality balanced \(minmax\): slices [0-9]+, columns" -- "$bin" graph --size 16x16
@@ -74,7 +74,8 @@ expect "--quality draft sets the ray march's steps" 0 "--quality draft \(raymarc
 expect "a flag given wins over the preset" 0 "--quality high \(raymarch\): shadow map [0-9]+$" -- "$bin" graph --method raymarch --quality high --steps 16 --size 16x16
 expect "--quality takes only the three presets" 2 "" -- "$bin" graph --quality ultra --size 16x16
 # A directional light gets the preset's directional columns; --columns alone sets its columns
-# too, and --directional-columns wins for it. The tree of C columns has ceil(log2 C) level passes.
+# too, and --directional-columns wins for it. The tree of C columns has levels 1 .. ceil(log2 C),
+# level 1 written by rectify: ceil(log2 C) - 1 level passes.
 expect_levels() {  # expect_levels NAME LEVELS -- command...
     local name=$1 levels=$2
     checks=$((checks + 1))
@@ -87,10 +88,10 @@ expect_levels() {  # expect_levels NAME LEVELS -- command...
     echo "ok   $name"
 }
 canopy="$src/scenes/canopy.gltf"
-expect_levels "a directional light gets the preset's 4095 directional columns" 12 -- "$bin" graph "$canopy" --size 16x16
-expect_levels "--columns 200 alone sets a directional light's columns" 8 -- "$bin" graph "$canopy" --size 16x16 --columns 200
-expect_levels "--directional-columns 600 wins for a directional light" 10 -- "$bin" graph "$canopy" --size 16x16 --columns 200 --directional-columns 600
-expect_levels "--directional-columns leaves a point light's 1024 columns" 10 -- "$bin" graph "$src/scenes/window_room.gltf" --size 16x16 --directional-columns 3000
+expect_levels "a directional light gets the preset's 4095 directional columns" 11 -- "$bin" graph "$canopy" --size 16x16
+expect_levels "--columns 200 alone sets a directional light's columns" 7 -- "$bin" graph "$canopy" --size 16x16 --columns 200
+expect_levels "--directional-columns 600 wins for a directional light" 9 -- "$bin" graph "$canopy" --size 16x16 --columns 200 --directional-columns 600
+expect_levels "--directional-columns leaves a point light's 1024 columns" 9 -- "$bin" graph "$src/scenes/window_room.gltf" --size 16x16 --directional-columns 3000
 expect "--directional-columns above the texture limit is refused" 1 "--directional-columns 4096: not 0" -- "$bin" graph "$canopy" --size 16x16 --directional-columns 4096
 expect "shaders pass the DX9 profile" 0 "raymarch/raymarch_2d.frag" -- "$bin" shaders
 
