@@ -48,13 +48,6 @@ const std::vector<RequiredFeature>& requiredFeatures() {
            offsetof(VkPhysicalDeviceVulkan13Features, maintenance4)},
           {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_FEATURES,
            offsetof(VkPhysicalDeviceMaintenance4Features, maintenance4)}}},
-        // Asked for when the compute forms wrote an RG32F tree atlas (an extended storage
-        // format). Since the atlas is RGBA32F every storage image is a core format and no
-        // shader needs this; dropping it (hosts may lack it) is left for a separate change.
-        {"VkPhysicalDeviceFeatures::shaderStorageImageExtendedFormats",
-         {{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
-           offsetof(VkPhysicalDeviceFeatures2, features) +
-               offsetof(VkPhysicalDeviceFeatures, shaderStorageImageExtendedFormats)}}},
     };
     return features;
 }
