@@ -11,12 +11,16 @@ layout(set = 0, binding = 8) uniform sampler2D bTable;  // betaTableSize x kerne
 layout(set = 0, binding = 9) uniform sampler2D pTable;  // (columns+1) x lane groups (x slices)
 #endif
 
-// The lane-group loops, unrolled: all 12 groups (3 channels of 4), or one with ONE_LANE_GROUP
-// (grey sigma_t and light, up to 4 terms: every shipped scene but the projector). The smaller
-// variant keeps the code in the walk's loop small, which lavapipe runs faster.
+// The lane-group loops, unrolled: all 12 groups (3 channels of 4), one with ONE_LANE_GROUP
+// (grey sigma_t and light, up to 4 terms: every shipped scene but the projector) or two with
+// TWO_LANE_GROUPS (grey, 5 to 8 terms). The smaller variants keep the code that reads the
+// waiting edges small, which lavapipe runs faster.
 #if defined(ONE_LANE_GROUP)
 const int kChannelLoop = 1;
 const int kGroupLoop = 1;
+#elif defined(TWO_LANE_GROUPS)
+const int kChannelLoop = 1;
+const int kGroupLoop = 2;
 #else
 const int kChannelLoop = 3;
 const int kGroupLoop = kMaxGroups;

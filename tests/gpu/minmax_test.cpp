@@ -155,6 +155,26 @@ TEST_F(Minmax, DirectionalColumnsLowerADirectionalLightsErrorAndOnlyItsOwn) {
         << "a point light's frame changed with the directional columns";
 }
 
+// Five to eight terms on grey tables are two lane groups, which the two-group variant of the
+// walk sums (lit_runs.glsl): window_room's error falls with them as the SVD residual does, and
+// both forms agree.
+TEST_F(Minmax, EightTermsOnGreyTablesSumBothLaneGroups) {
+    const scene::Scene scene = shipped("window_room.gltf");
+    const auto error = minmaxErrorAt96x72(context(), scene);
+    const double four = error([](MinmaxSettings& m) { m.terms = 4; });
+    const double eight = error([](MinmaxSettings& m) { m.terms = 8; });
+    std::cout << "window_room: 4 terms " << four << ", 8 terms " << eight << " (gain "
+              << eight / four << ")\n";
+    EXPECT_LT(eight / four, boundFromMeasured(0.722));
+
+    render::Renderer renderer(context(), scene);
+    render::RenderSettings s = scatterSettings(render::Method::Minmax, 48, 36);
+    s.minmax.terms = 8;
+    const FloatImage fragment = renderer.render(s).image;
+    s.path = fg::PassForm::Compute;
+    EXPECT_LT(errorOf(renderer.render(s).image, fragment), kRoundingFloor);
+}
+
 // A medium whose sigma_t differs per channel needs one SVD per channel: the tables keep three
 // kernels (gpu_tables.hpp), on the plain tables of a point light and on a spot light's per-row
 // sums; no shipped scene has such a medium.

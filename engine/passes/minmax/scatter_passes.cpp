@@ -1,5 +1,7 @@
 // "minmax scatter" (the walk, shaders/minmax/scatter.glsl) and "minmax unshadowed scatter"
 // (shaders/minmax/scatter_unshadowed.glsl), each a full-screen draw or an 8x8 dispatch.
+#include <string>
+
 #include "passes/minmax/minmax_pass_list.hpp"
 
 namespace vs::passes::minmax_pass {
@@ -57,9 +59,15 @@ fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char
     return scatter;
 }
 
-bool oneLaneGroup(const MinmaxCpuFrame& state) {
+/// The shader variant's suffix for the tables' lane groups (lit_runs.glsl): grey tables of
+/// one or two groups (up to 4 or 8 terms) get the variants whose unrolled lane loops are that
+/// short; the rest, the loops over all 12.
+std::string laneGroupSuffix(const MinmaxCpuFrame& state) {
     const GpuTables* g = state.gpuTables();
-    return g != nullptr && g->groups == 1 && g->sumChannels == 1;
+    if (g == nullptr || g->sumChannels != 1) {
+        return "";
+    }
+    return g->groups == 1 ? "_one_group" : g->groups == 2 ? "_two_groups" : "";
 }
 
 }  // namespace
@@ -67,18 +75,18 @@ bool oneLaneGroup(const MinmaxCpuFrame& state) {
 fg::ImageHandle addScatter(fg::FrameGraph& graph, const Env& env, const ScatterInputs& inputs,
                            fg::PassForm form) {
     const MinmaxCpuFrame& state = env.minmax.frame();
-    const char* variant = state.setup.directional ? "scatter_directional"
-                          : oneLaneGroup(state)   ? "scatter_epipolar_one_group"
-                                                  : "scatter_epipolar";
+    const std::string variant = state.setup.directional
+                                    ? std::string("scatter_directional")
+                                    : "scatter_epipolar" + laneGroupSuffix(state);
     return addScatterPass(graph, env, "minmax scatter", shaderFor(variant, form), inputs, form);
 }
 
 fg::ImageHandle addUnshadowedScatter(fg::FrameGraph& graph, const Env& env,
                                      const ScatterInputs& inputs, fg::PassForm form) {
     const MinmaxCpuFrame& state = env.minmax.frame();
-    const char* variant = state.setup.directional ? "scatter_unshadowed_directional"
-                          : oneLaneGroup(state)   ? "scatter_unshadowed_one_group"
-                                                  : "scatter_unshadowed";
+    const std::string variant = state.setup.directional
+                                    ? std::string("scatter_unshadowed_directional")
+                                    : "scatter_unshadowed" + laneGroupSuffix(state);
     ScatterInputs unshadowed = inputs;
     unshadowed.tree = {};
     return addScatterPass(graph, env, "minmax unshadowed scatter", shaderFor(variant, form),
