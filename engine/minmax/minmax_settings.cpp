@@ -26,6 +26,9 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (s.terms > kMaxTerms) {
         failField("minmax.terms", s.terms, "more than {}", kMaxTerms);
     }
+    if (s.automaticTermsCap < 1 || s.automaticTermsCap > kMaxTerms) {
+        failField("minmax.automaticTermsCap", s.automaticTermsCap, "not in [1, {}]", kMaxTerms);
+    }
     if (s.terms == 0 && !(s.errorTarget > 0.0 && s.errorTarget < 1.0)) {
         failField("minmax.errorTarget", s.errorTarget,
                   "not in (0, 1) (it is used because minmax.terms is 0)");

@@ -73,7 +73,18 @@ QualitySettings qualitySettings(Method method, Quality quality) {
             // 2048, 0.37% at 4095) for a walk one level deeper and a longer rectify, so it
             // gets four times the columns (docs/results.md, "Columns for a directional light").
             q.directionalColumns = std::min(4 * *q.columns, volshadow::kMaxTextureSide - 1);
-            q.terms = quality == Quality::Draft ? 2 : 4;
+            // Balanced and high: the fewest terms whose SVD residual is below 1e-4, at most 8
+            // (grey tables of up to 8 terms run the two-lane-group walk, 2-4% dearer than 4):
+            // colonnade keeps 4 (residual 6e-6; 3 give 4e-4), a point light takes 8
+            // (window_room: residual 1.9% -> 0.5%, error 0.308% -> 0.228% at 256x256), and a
+            // projector stays at the 4 its per-row sums hold at 1024 slices.
+            if (quality == Quality::Draft) {
+                q.terms = 2;
+            } else {
+                q.terms = 0;
+                q.errorTarget = 1e-4;
+                q.termsCap = 8;
+            }
             break;
     }
     return q;
@@ -92,7 +103,12 @@ std::string describeQuality(const QualitySettings& preset) {
     if (preset.directionalColumns != 0u) {  // 0: as the columns
         add("directional columns", preset.directionalColumns);
     }
-    add("terms", preset.terms);
+    if (preset.terms == 0u && preset.errorTarget && preset.termsCap) {
+        out += fmt::format("{}terms the fewest with SVD residual below {:g}, at most {}",
+                           out.empty() ? "" : ", ", *preset.errorTarget, *preset.termsCap);
+    } else {
+        add("terms", preset.terms);
+    }
     add("SVD grid", preset.svdGrid);
     add("epipole angle", preset.epipoleAngle);
     add("shadow map", preset.shadowSize);
@@ -107,6 +123,8 @@ void applyQuality(RenderSettings& settings, const QualitySettings& preset) {
     m.columns = preset.columns.value_or(m.columns);
     m.directionalColumns = preset.directionalColumns.value_or(m.directionalColumns);
     m.terms = preset.terms.value_or(m.terms);
+    m.errorTarget = preset.errorTarget.value_or(m.errorTarget);
+    m.automaticTermsCap = preset.termsCap.value_or(m.automaticTermsCap);
     if (preset.svdGrid) {
         m.gridBeta = *preset.svdGrid;
         m.gridGamma = *preset.svdGrid;

@@ -175,6 +175,31 @@ TEST_F(Minmax, EightTermsOnGreyTablesSumBothLaneGroups) {
     EXPECT_LT(errorOf(renderer.render(s).image, fragment), kRoundingFloor);
 }
 
+// terms 0 stops at the caller's cap (the balanced preset's 8), and a spot light's per-row sums
+// lower it further: window_room's residual is above 1e-4 at every count, so it takes the cap;
+// colonnade's grey per-row sums would hold 16, and a target of 1e-12 would want them, but the
+// cap holds it at 8; projector's coloured per-row sums hold 4 at 1024 slices.
+TEST_F(Minmax, AutomaticTermsStopAtTheCallersCapAndThePerRowSums) {
+    const struct {
+        const char* name;
+        double target;
+        uint32_t expected;
+    } cases[] = {
+        {"window_room.gltf", 1e-4, 8}, {"colonnade.gltf", 1e-12, 8}, {"projector.gltf", 1e-4, 4}};
+    for (const auto& [name, target, expected] : cases) {
+        SCOPED_TRACE(name);
+        const scene::Scene scene = shipped(name);  // the renderer keeps a reference
+        render::Renderer renderer(context(), scene);
+        render::RenderSettings s = scatterSettings(render::Method::Minmax, 32, 24);
+        s.minmax.terms = 0;
+        s.minmax.errorTarget = target;
+        s.minmax.automaticTermsCap = 8;
+        const render::FrameResult frame = renderer.render(s);
+        ASSERT_TRUE(frame.minmax.has_value());
+        EXPECT_EQ(frame.minmax->terms, expected);
+    }
+}
+
 // A medium whose sigma_t differs per channel needs one SVD per channel: the tables keep three
 // kernels (gpu_tables.hpp), on the plain tables of a point light and on a spot light's per-row
 // sums; no shipped scene has such a medium.

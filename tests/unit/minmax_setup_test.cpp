@@ -49,6 +49,12 @@ TEST(MinmaxSettings, ValidationNamesTheField) {
     s.directionalColumns = 4096;
     expectField(s, "minmax.directionalColumns");
     s = {};
+    s.automaticTermsCap = 0;
+    expectField(s, "minmax.automaticTermsCap");
+    s = {};
+    s.automaticTermsCap = 17;
+    expectField(s, "minmax.automaticTermsCap");
+    s = {};
     s.terms = 17;
     expectField(s, "minmax.terms");
     s = {};

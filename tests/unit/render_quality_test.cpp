@@ -1,6 +1,6 @@
 // The --quality presets (render/quality.hpp): what each sets for min-max, that a directional
-// light gets four times the columns up to the DX9 limit, and that applying a preset sets the
-// settings it names and leaves the others.
+// light gets four times the columns up to the DX9 limit, the automatic terms of balanced and
+// high, and that applying a preset sets the settings it names and leaves the others.
 
 #include <gtest/gtest.h>
 
@@ -33,6 +33,25 @@ TEST(Quality, ADirectionalLightGetsFourTimesTheColumnsUpToTheTextureLimit) {
                           fmt::format("directional columns {}", e.directional)),
                       std::string::npos)
                 << vs::render::describeQuality(q);
+        }
+        // Balanced and high take the fewest terms below a 1e-4 SVD residual, at most 8 (the
+        // two-lane-group walk); draft keeps 2.
+        const vs::render::QualitySettings m =
+            vs::render::qualitySettings(Method::Minmax, e.quality);
+        if (e.quality == Quality::Draft) {
+            EXPECT_EQ(m.terms, 2u);
+            EXPECT_FALSE(m.termsCap.has_value());
+        } else {
+            EXPECT_EQ(m.terms, 0u);
+            EXPECT_EQ(m.errorTarget, 1e-4);
+            EXPECT_EQ(m.termsCap, 8u);
+            vs::render::RenderSettings s;
+            vs::render::applyQuality(s, m);
+            EXPECT_EQ(s.minmax.terms, 0u);
+            EXPECT_EQ(s.minmax.errorTarget, 1e-4);
+            EXPECT_EQ(s.minmax.automaticTermsCap, 8u);
+            EXPECT_NE(vs::render::describeQuality(m).find("at most 8"), std::string::npos)
+                << vs::render::describeQuality(m);
         }
         // The ray march has no columns: the preset leaves them alone.
         vs::render::RenderSettings s;

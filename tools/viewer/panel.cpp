@@ -181,6 +181,7 @@ void methodControls(ViewState& state) {
         editDouble("outer column ratio", m.outerColumnRatio, 1.0f, 64.0f);
         editUnsigned("terms (0: auto)", m.terms, 0, volshadow::kMaxTerms);
         editDouble("error target", m.errorTarget, 1e-6f, 0.5f, true);
+        editUnsigned("at most (auto)", m.automaticTermsCap, 1, volshadow::kMaxTerms);
         if (editUnsigned("SVD grid (0: auto)", m.gridBeta, 0, 512)) {
             m.gridGamma = m.gridBeta;
         }

@@ -175,13 +175,15 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->group(mm);
     command
         .add_option(flagFor("--terms", "minmax.terms"), m.terms,
-                    "SVD terms N of the scattering tables; 0 = choose from --error-target" +
+                    "SVD terms N of the scattering tables; 0 = choose from --error-target (the "
+                    "balanced and high presets: 0, at most 8; given, at most 16)" +
                         std::string(kFromQuality))
         ->group(mm);
     command
         .add_option(flagFor("--error-target", "minmax.errorTarget"), m.errorTarget,
-                    "with --terms 0: the smallest N whose relative SVD residual is below this")
-        ->capture_default_str()
+                    "with --terms 0: the smallest N whose relative SVD residual is below this "
+                    "(default: the --quality preset's, 1e-4 at balanced and high; 1e-3 at "
+                    "draft)")
         ->group(mm);
     command
         .add_option(flagFor("--svd-grid", "minmax.gridBeta", "minmax.gridGamma"), m.gridBeta,
@@ -318,6 +320,14 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
         if (given(flag)) {
             field->reset();
         }
+    }
+    // --terms takes the terms over from the preset's rule, --error-target its target.
+    if (given("--terms")) {
+        preset.termsCap.reset();
+        preset.errorTarget.reset();
+    }
+    if (given("--error-target")) {
+        preset.errorTarget.reset();
     }
     // --columns alone sets every light's columns: a directional light's follow it.
     if (given("--columns") && !given("--directional-columns")) {

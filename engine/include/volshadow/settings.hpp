@@ -32,8 +32,9 @@ struct MinmaxSettings {
     double outerColumnRatio = 8.0;
     uint32_t terms = 4;         ///< SVD terms N; 0 = the smallest N meeting errorTarget
     double errorTarget = 1e-3;  ///< terms == 0: relative SVD residual to reach (N <= 16)
-    /// terms == 0: the most terms the caller's tables can hold (a spot light's per-row sums
-    /// on the GPU must fit a 4096-texel height; set by the passes, not by a caller).
+    /// terms == 0: at most this many terms, 1..16. The passes lower it further where a spot
+    /// light's per-row sums must fit a 4096-texel height. The balanced and high presets set 8:
+    /// grey tables of up to 8 terms run the two-lane-group walk, about as fast as 4 terms.
     uint32_t automaticTermsCap = kMaxTerms;
     /// SVD sampling grid (beta x gamma). 0 = chosen from the phase function's |g|: 64 for
     /// |g| <= 0.5, 128 up to 0.8, 256 above.

@@ -161,7 +161,8 @@ void MinmaxState::prepare(const scene::Scene& scene, uint32_t width, uint32_t he
             const uint32_t channels =
                 sumChannelsFor(minmax::sharesOneKernel(scene), scene.light.texture.has_value());
             const uint32_t groups = dx9::kMaxImageSide / std::max(1u, setup.slices * channels);
-            tableSettings.automaticTermsCap = std::max(1u, 4 * groups);
+            tableSettings.automaticTermsCap =
+                std::min(settings.automaticTermsCap, std::max(1u, 4 * groups));
         }
         const TableCache::Lookup lookup = cache.get(
             {minmax::tableInputs(scene, setup, tableSettings), scene.light.texture.has_value()});
