@@ -34,10 +34,10 @@ struct QualitySettings {
     std::optional<uint32_t> slices;
     std::optional<uint32_t> columns;
     std::optional<uint32_t> directionalColumns;  ///< a directional light's; 0: `columns`
-    std::optional<uint32_t> terms;    ///< 0: the fewest meeting errorTarget, at most termsCap
+    std::optional<uint32_t> terms;  ///< 0: the fewest meeting errorTarget, at most termsCap
     std::optional<double> errorTarget;
     std::optional<uint32_t> termsCap;  ///< MinmaxSettings::automaticTermsCap
-    std::optional<uint32_t> svdGrid;  ///< both sides of the SVD grid; 0: from the phase's |g|
+    std::optional<uint32_t> svdGrid;   ///< both sides of the SVD grid; 0: from the phase's |g|
     std::optional<double> epipoleAngle;
 };
 
