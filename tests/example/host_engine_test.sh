@@ -53,6 +53,10 @@ grep -q "^$prefix/include/volshadow/volshadow.hpp$" "$work/headers.txt" ||
 
 # One size and set of settings for both programs. Small: CI runs this on 2 cores.
 settings=(--size 128x96 --shadow-size 256 --steps 64)
+# The host runs the library's defaults; `volshadow render`'s balanced preset differs from them
+# in its terms (the fewest below a 1e-4 residual, at most 8: window_room takes 8), so the render
+# is given the library's 4 (render/quality.cpp).
+library_defaults=(--terms 4)
 
 # compare A REF BOUND WHAT: `volshadow compare`'s relative L1 must stay below BOUND, with
 # no NaN/Inf on either side.
@@ -84,8 +88,8 @@ for scene in colonnade.gltf window_room.gltf; do
     "$example/host_engine" "$source/scenes/$scene" "${settings[@]}" --method "$method" \
       --validate --out "$out" || fail "host_engine failed on $scene ($method)"
     for aov in scatter transmittance; do
-      "$volshadow" render "$source/scenes/$scene" "${settings[@]}" --method "$method" \
-        --aov "$aov" -o "$out/render-$aov.exr" >/dev/null
+      "$volshadow" render "$source/scenes/$scene" "${settings[@]}" "${library_defaults[@]}" \
+        --method "$method" --aov "$aov" -o "$out/render-$aov.exr" >/dev/null
       for way in plan record; do
         compare "$out/$way-$aov.exr" "$out/render-$aov.exr" "${bound[$aov]}" \
           "$scene $method $way $aov"
