@@ -12,16 +12,15 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
         failField("minmax.slices", s.slices, "not in [1, {}]", kMaxTextureSide);
     }
     // The prefix-sum tables have columns + 1 texels per row.
-    if (s.columns < 1 || s.columns + 1 > kMaxTextureSide) {
+    if (s.columns < 1 || s.columns > kMaxColumns) {
         failField("minmax.columns", s.columns,
-                  "not in [1, {}] (the prefix-sum tables need columns + 1 texels)",
-                  kMaxTextureSide - 1);
+                  "not in [1, {}] (the prefix-sum tables need columns + 1 texels)", kMaxColumns);
     }
-    if (s.directionalColumns + 1 > kMaxTextureSide) {
+    if (s.directionalColumns > kMaxColumns) {
         failField("minmax.directionalColumns", s.directionalColumns,
                   "not 0 (minmax.columns) or in [1, {}] (the prefix-sum tables need columns + 1 "
                   "texels)",
-                  kMaxTextureSide - 1);
+                  kMaxColumns);
     }
     if (s.terms > kMaxTerms) {
         failField("minmax.terms", s.terms, "more than {}", kMaxTerms);

@@ -10,6 +10,7 @@
 
 namespace vs::minmax {
 
+using volshadow::kMaxColumns;
 using volshadow::kMaxTerms;
 using volshadow::kMaxTextureSide;
 using MinmaxSettings = volshadow::MinmaxSettings;

@@ -72,7 +72,7 @@ QualitySettings qualitySettings(Method method, Quality quality) {
             // with every doubling up to the DX9 limit (canopy, 256x256: 1.28% at 1024, 0.63% at
             // 2048, 0.37% at 4095) for a walk one level deeper and a longer rectify, so it
             // gets four times the columns (docs/results.md, "Columns for a directional light").
-            q.directionalColumns = std::min(4 * *q.columns, volshadow::kMaxTextureSide - 1);
+            q.directionalColumns = std::min(4 * *q.columns, volshadow::kMaxColumns);
             // Balanced and high: the fewest terms whose SVD residual is below 1e-4, at most 8
             // (grey tables of up to 8 terms run the two-lane-group walk, 2-4% dearer than 4):
             // colonnade keeps 4 (residual 6e-6; 3 give 4e-4), a point light takes 8
@@ -100,7 +100,7 @@ std::string describeQuality(const QualitySettings& preset) {
     add("steps", preset.steps);
     add("slices", preset.slices);
     add("columns", preset.columns);
-    if (preset.directionalColumns != 0u) {  // 0: as the columns
+    if (preset.directionalColumns.value_or(0) != 0) {  // 0: as the columns
         add("directional columns", preset.directionalColumns);
     }
     if (preset.terms == 0u && preset.errorTarget && preset.termsCap) {

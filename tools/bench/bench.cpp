@@ -111,8 +111,8 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
         minmaxRenderers.push_back(std::make_unique<render::Renderer>(context, scene));
     }
 
-    // Min-max as `volshadow render` runs it: the balanced preset (equal to the library's
-    // defaults but for a directional light's columns).
+    // Min-max as `volshadow render` runs it: the balanced preset (the library's defaults but
+    // for a directional light's columns and the automatic terms, render/quality.cpp).
     render::RenderSettings errorSettings = balancedSettings();
     errorSettings.width = config.errorSize.width;
     errorSettings.height = config.errorSize.height;

@@ -176,8 +176,9 @@ void methodControls(ViewState& state) {
     if (ImGui::TreeNode("min-max")) {
         volshadow::MinmaxSettings& m = s.minmax;
         editUnsigned("slices", m.slices, 1, 4096);
-        editUnsigned("columns", m.columns, 1, 4095);
-        editUnsigned("directional columns (0: columns)", m.directionalColumns, 0, 4095);
+        editUnsigned("columns", m.columns, 1, volshadow::kMaxColumns);
+        editUnsigned("directional columns (0: columns)", m.directionalColumns, 0,
+                     volshadow::kMaxColumns);
         editDouble("outer column ratio", m.outerColumnRatio, 1.0f, 64.0f);
         editUnsigned("terms (0: auto)", m.terms, 0, volshadow::kMaxTerms);
         editDouble("error target", m.errorTarget, 1e-6f, 0.5f, true);

@@ -321,20 +321,20 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
             field->reset();
         }
     }
-    // --terms takes the terms over from the preset's rule, --error-target its target.
+    // --terms takes the terms over from the preset's rule (its cap and target too).
     if (given("--terms")) {
         preset.termsCap.reset();
-        preset.errorTarget.reset();
-    }
-    if (given("--error-target")) {
         preset.errorTarget.reset();
     }
     // --columns alone sets every light's columns: a directional light's follow it.
     if (given("--columns") && !given("--directional-columns")) {
         preset.directionalColumns = 0;
     }
-    if (given("--epipole-angle")) {
-        preset.epipoleAngle.reset();
+    for (auto [flag, field] : {std::pair{"--error-target", &preset.errorTarget},
+                               std::pair{"--epipole-angle", &preset.epipoleAngle}}) {
+        if (given(flag)) {
+            field->reset();
+        }
     }
     render::applyQuality(s, preset);
     const std::string applied = render::describeQuality(preset);

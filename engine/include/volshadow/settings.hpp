@@ -12,6 +12,8 @@ namespace volshadow {
 
 /// Largest texture side the DX9-class fragment path allows (docs/dx9-profile.md).
 inline constexpr uint32_t kMaxTextureSide = 4096;
+/// Most columns of the rectified map: the prefix-sum tables need columns + 1 texels.
+inline constexpr uint32_t kMaxColumns = kMaxTextureSide - 1;
 /// Most SVD terms a table keeps (and the most terms == 0 may choose).
 inline constexpr uint32_t kMaxTerms = 16;
 
@@ -20,8 +22,8 @@ struct MinmaxSettings {
     /// Rows of the rectified map (epipolar slices), 1..4096. A spot light reads its light
     /// factor T from the nearest row, and a projector texture needs the rows (docs/results.md).
     uint32_t slices = 1024;
-    uint32_t columns = 1024;  ///< light-angle columns, 1..4095, any width
-    /// Columns for a directional light, 1..4095; 0 = `columns`. A directional light's error
+    uint32_t columns = 1024;  ///< light-angle columns, 1..kMaxColumns, any width
+    /// Columns for a directional light, 1..kMaxColumns; 0 = `columns`. A directional light's error
     /// falls with its column width (its columns are offsets h, not angles at a light) while its
     /// walk grows only by a level a doubling: the balanced preset gives it 4095
     /// (docs/results.md, "Columns for a directional light").
