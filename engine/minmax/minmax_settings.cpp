@@ -66,6 +66,13 @@ void validateMinmaxSettings(const MinmaxSettings& s) {
     if (s.fallbackSteps < 1 || s.fallbackSteps > kMaxTextureSide) {
         failField("minmax.fallbackSteps", s.fallbackSteps, "not in [1, {}]", kMaxTextureSide);
     }
+    if (!(s.sampleSpacing == 0.0 || (s.sampleSpacing >= 1.0 && s.sampleSpacing <= 64.0))) {
+        failField("minmax.sampleSpacing", s.sampleSpacing,
+                  "not 0 (a walk per pixel) or in [1, 64] pixels");
+    }
+    if (!(s.sampleDepthTolerance >= 0.0 && s.sampleDepthTolerance < 1.0)) {
+        failField("minmax.sampleDepthTolerance", s.sampleDepthTolerance, "not in [0, 1)");
+    }
 }
 
 uint32_t columnsFor(const MinmaxSettings& settings, bool directional) {

@@ -144,8 +144,7 @@ float beginRay(vec3 v, float surfaceDistance, out float cosBeta) {
     cosBeta = dot(v, mm.l);
     gSinBeta = length(cross(v, mm.l));
     gBeta = atan(gSinBeta, cosBeta);
-    float alpha = atan(dot(v, mm.u2), dot(v, mm.u1));
-    gRow = nearestRow(rowCoordinate(alpha));
+    gRow = rowOf(v);
     return clamp(columnCoordinate(endCoordinate(gSinBeta, cosBeta, d)), 0.0, mm.columns);
 }
 

@@ -44,6 +44,11 @@ float nearestRow(float rowCoord) {
     return clamp(r, 0.0, mm.slices - 1.0);
 }
 
+// The row of the tree that camera ray v reads: the nearest to its slice angle alpha.
+float rowOf(vec3 v) {
+    return nearestRow(rowCoordinate(atan(dot(v, mm.u2), dot(v, mm.u1))));
+}
+
 // The end coordinate (gamma or h) at continuous column coordinate x, and its inverse: columns
 // are mm.columnWidth wide up to the knee and mm.outerColumnWidth after it
 // (minmax::ColumnMapping, engine/minmax/epipolar_setup.hpp).

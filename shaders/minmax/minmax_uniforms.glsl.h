@@ -34,4 +34,8 @@
                 VS_FLOAT(padAtlas1) /* 1 / the atlas's size */ /* the columns past the knee        \
                                                                   (minmax::ColumnMapping:          \
                                                                   columnWidth is its width) */     \
-        VS_FLOAT(kneeColumn) VS_FLOAT(kneeEnd) VS_FLOAT(outerColumnWidth) VS_FLOAT(padColumns)
+        VS_FLOAT(kneeColumn) VS_FLOAT(kneeEnd) VS_FLOAT(outerColumnWidth)                       \
+            VS_FLOAT(padColumns) /* epipolar sampling (minmax::RaySampleGrid; 0 columns: off), */ \
+        VS_FLOAT(sampleColumns) VS_FLOAT(sampleBetaStart) VS_FLOAT(sampleBetaStep)                \
+            VS_FLOAT(sampleTolerance) /* its margin in pixels */                                 \
+        VS_FLOAT(sampleMargin) VS_FLOAT(padSample0) VS_FLOAT(padSample1) VS_FLOAT(padSample2)

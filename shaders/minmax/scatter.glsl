@@ -127,14 +127,16 @@ bool stepNode(vec2 node, out float edge) {
     return false;
 }
 
-vec4 minmaxScatter(vec2 pixel) {
-    vec3 v = cameraRay(pixel);
-    if (marchedPixel(v)) {
-        return vec4(0.0);
-    }
+// The surface distance at a pixel centre (0: no surface).
+float surfaceDistanceAt(vec2 pixel) {
+    return textureLod(surfaceDistanceMap, pixel * frame.imageSize.zw, 0.0).r;
+}
+
+// The walk of camera ray v, which meets a surface at `surfaceDistance` (0: none): (its
+// in-scattered radiance, its status: 1 traversed, 2 bound hit and finished by a march).
+vec4 minmaxWalk(vec3 v, float surfaceDistance) {
     float cosBeta;
-    float xEnd = beginRay(
-        v, textureLod(surfaceDistanceMap, pixel * frame.imageSize.zw, 0.0).r, cosBeta);
+    float xEnd = beginRay(v, surfaceDistance, cosBeta);
     gEnd = min(floor(xEnd), mm.columns - 1.0);
 
     loadKernel();
@@ -227,5 +229,28 @@ vec4 minmaxScatter(vec2 pixel) {
     return vec4(radiance, status);
 }
 
+// Whether light reaches the end of the ray that beginRay set up, x_end its result: the
+// walk's test of the ray's last column (the one whose centre is not beyond x_end).
+bool endLit(float xEnd) {
+    return readS(max(floor(xEnd - 0.5), 0.0)) > gBeta;
+}
+
+// A pixel's walk, or 0 for a pixel left to the epipole pass.
+vec4 minmaxScatter(vec2 pixel) {
+    vec3 v = cameraRay(pixel);
+    if (marchedPixel(v)) {
+        return vec4(0.0);
+    }
+    return minmaxWalk(v, surfaceDistanceAt(pixel));
+}
+
+// Epipolar sampling's two passes (ray_samples.glsl): the walk at the samples (RAY_SAMPLES),
+// and per pixel the samples' value or its own walk (SAMPLED_SCATTER); else a walk per pixel.
+#if defined(RAY_SAMPLES) || defined(SAMPLED_SCATTER)
+#include "minmax/ray_samples.glsl"
+#else
 #define PIXEL_VALUE minmaxScatter
+#endif
+#if defined(PIXEL_VALUE)
 #include "common/pixel_main.glsl"
+#endif

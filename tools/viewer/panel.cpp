@@ -192,6 +192,8 @@ void methodControls(ViewState& state) {
         editDouble("tail cells", m.tailCells, 0.0f, 8.0f);
         editUnsigned("max iterations", m.maxIterations, 1, 16384);
         editUnsigned("fallback steps", m.fallbackSteps, 1, 4096);
+        editDouble("sample spacing (0: off)", m.sampleSpacing, 0.0f, 64.0f);
+        editDouble("sample depth tolerance", m.sampleDepthTolerance, 0.0f, 0.5f);
         ImGui::TreePop();
     }
 }

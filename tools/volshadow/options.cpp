@@ -222,6 +222,20 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         ->capture_default_str()
         ->group(mm);
     command
+        .add_option(flagFor("--sample-spacing", "minmax.sampleSpacing"), m.sampleSpacing,
+                    "epipolar sampling: walk at samples this many pixels apart along each slice "
+                    "and interpolate between them where the surface distance is continuous, "
+                    "1..64; 0: a walk per pixel")
+        ->capture_default_str()
+        ->group(mm);
+    command
+        .add_option(flagFor("--sample-depth-tolerance", "minmax.sampleDepthTolerance"),
+                    m.sampleDepthTolerance,
+                    "epipolar sampling: a pixel takes the samples' value when their ray lengths "
+                    "are within this fraction of its own, [0, 1)")
+        ->capture_default_str()
+        ->group(mm);
+    command
         .add_option(flagFor("--threads", "threads"), o.settings.threads,
                     "CPU threads of --method incremental (slices are shared among them; the "
                     "image does not depend on the count), 1..256")

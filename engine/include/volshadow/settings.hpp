@@ -54,6 +54,14 @@ struct MinmaxSettings {
     double tailCells = 1.0;
     uint32_t maxIterations = 1024;  ///< traversal steps per pixel before the fallback march
     uint32_t fallbackSteps = 64;    ///< steps of the march that finishes a bound-hit pixel
+    /// Epipolar sampling, in pixels: the walk runs at samples this far apart along each
+    /// slice's line (at the image centre's pixel angle), and a pixel between two samples whose
+    /// ray lengths match its own takes their interpolated value; the others walk their own
+    /// ray (engine/minmax/README.md, "Epipolar sampling"). 0 = a walk per pixel; else [1, 64].
+    double sampleSpacing = 0.0;
+    /// Epipolar sampling: the largest difference between a sample's ray length and a pixel's,
+    /// as a fraction of the pixel's, for the pixel to take the samples' value; in [0, 1).
+    double sampleDepthTolerance = 0.02;
     bool operator==(const MinmaxSettings&) const = default;
 };
 

@@ -60,8 +60,11 @@ struct ScatterInputs {
     fg::ImageHandle bTable;  ///< invalid for a directional light
     fg::ImageHandle prefix;  ///< P, or the per-row sums
     fg::ImageHandle target;  ///< written when valid, else a new "scatter"
+    fg::ImageHandle raySamples;  ///< epipolar sampling's samples, read by the pixels' pass
 };
-/// The walk ("minmax scatter").
+/// The walk ("minmax scatter"); with epipolar sampling on (the frame's RaySampleGrid), the
+/// walk at the samples first ("minmax ray samples", into "ray-samples") and then per pixel
+/// only where the samples do not serve.
 fg::ImageHandle addScatter(fg::FrameGraph& graph, const Env& env, const ScatterInputs& inputs,
                            fg::PassForm form);
 /// The unshadowed frame's one pass ("minmax unshadowed scatter"); `inputs.tree` unused.

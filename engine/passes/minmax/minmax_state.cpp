@@ -99,6 +99,11 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     u.treeA = atlas.formula.x;
     u.treeB = atlas.formula.y;
     u.inverseAtlas = glm::vec2(1.0f / float(atlas.atlasWidth), 1.0f / float(atlas.atlasHeight));
+    u.sampleColumns = float(frame.samples.columns);
+    u.sampleBetaStart = float(frame.samples.betaStart);
+    u.sampleBetaStep = float(frame.samples.betaStep);
+    u.sampleTolerance = float(settings.sampleDepthTolerance);
+    u.sampleMargin = float(frame.samples.margin);
     return u;
 }
 
@@ -182,6 +187,7 @@ void MinmaxState::prepare(const scene::Scene& scene, uint32_t width, uint32_t he
         }
     }
     frame.atlas = layoutTreeAtlas(setup.columns, setup.slices);
+    frame.samples = minmax::raySampleGrid(setup, scene.camera.yfov, settings.sampleSpacing);
     const minmax::MarchedPixelQuery query =
         marchedPixelQuery(scene, setup, frame.tables(), settings, width, height);
     if (!(marchedFor_ && *marchedFor_ == query)) {

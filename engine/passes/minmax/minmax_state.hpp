@@ -15,6 +15,7 @@
 #include "minmax/epipolar_setup.hpp"
 #include "minmax/marched_pixels.hpp"
 #include "minmax/minmax_settings.hpp"
+#include "minmax/ray_samples.hpp"
 #include "passes/minmax/minmax_uniforms.hpp"
 #include "passes/minmax/table_cache.hpp"
 #include "passes/minmax/tree_atlas.hpp"
@@ -38,6 +39,7 @@ struct MinmaxCpuFrame {
     bool epipolePass = false;     ///< some pixel is ray-marched instead of traversed
     TreeAtlas atlas;              ///< where S and each tree level sit
     bool tablesComputed = false;  ///< the tables were made for this frame, not cached
+    minmax::RaySampleGrid samples;  ///< epipolar sampling's grid (0 columns: a walk per pixel)
 
     const minmax::ScatteringTables* tables() const {
         return tableSet ? &tableSet->tables : nullptr;

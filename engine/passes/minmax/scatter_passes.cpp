@@ -1,4 +1,5 @@
-// "minmax scatter" (the walk, shaders/minmax/scatter.glsl) and "minmax unshadowed scatter"
+// "minmax scatter" (the walk, shaders/minmax/scatter.glsl), with epipolar sampling its
+// "minmax ray samples" (shaders/minmax/ray_samples.glsl), and "minmax unshadowed scatter"
 // (shaders/minmax/scatter_unshadowed.glsl), each a full-screen draw or an 8x8 dispatch.
 #include <string>
 
@@ -8,11 +9,10 @@ namespace vs::passes::minmax_pass {
 
 namespace {
 
-// The scatter image the pass writes: the caller's target, or a new one.
-fg::ImageHandle scatterImage(fg::PassBuilder& b, const ScatterInputs& inputs) {
-    return inputs.target.valid()
-               ? inputs.target
-               : b.create("scatter", {.width = inputs.width, .height = inputs.height});
+// The image a pass writes: the caller's target, or a new one of that name.
+fg::ImageHandle scatterImage(fg::PassBuilder& b, const ScatterInputs& inputs, const char* name) {
+    return inputs.target.valid() ? inputs.target
+                                 : b.create(name, {.width = inputs.width, .height = inputs.height});
 }
 
 // Declares the writes and reads common to both scatter passes; returns the version written.
@@ -27,6 +27,9 @@ fg::ImageHandle declare(fg::PassBuilder& b, const ScatterInputs& inputs, fg::Ima
         b.read(inputs.bTable, sampled);
         b.read(inputs.prefix, sampled);
     }
+    if (inputs.raySamples.valid()) {
+        b.read(inputs.raySamples, sampled);
+    }
     // Both forms write every pixel.
     return form == fg::PassForm::Compute ? b.write(image, fg::access::kStorageWriteCompute)
                                          : b.writeColor(image, 0);
@@ -34,10 +37,10 @@ fg::ImageHandle declare(fg::PassBuilder& b, const ScatterInputs& inputs, fg::Ima
 
 fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char* name,
                                const std::string& shader, const ScatterInputs& inputs,
-                               fg::PassForm form) {
+                               fg::PassForm form, const char* imageName = "scatter") {
     fg::ImageHandle scatter;
     graph.addPass(name, form, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        const fg::ImageHandle image = scatterImage(b, inputs);
+        const fg::ImageHandle image = scatterImage(b, inputs, imageName);
         scatter = declare(b, inputs, image, form);
         return [env, shader, form, inputs, image](fg::PassContext& ctx) {
             const vk::Pipeline& pipeline = pipelineFor(env, shader, form);
@@ -51,6 +54,9 @@ fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char
             if (inputs.bTable.valid()) {
                 writes.sampled("bTable", ctx.image(inputs.bTable).view, nearest);
                 writes.sampled("pTable", ctx.image(inputs.prefix).view, nearest);
+            }
+            if (inputs.raySamples.valid()) {
+                writes.sampled("raySamples", ctx.image(inputs.raySamples).view, nearest);
             }
             writes.storageImage("scatterImage", ctx.image(image).view);  // compute form
             writes.cover(ctx.commandBuffer(), inputs.width, inputs.height);
@@ -75,10 +81,23 @@ std::string laneGroupSuffix(const MinmaxCpuFrame& state) {
 fg::ImageHandle addScatter(fg::FrameGraph& graph, const Env& env, const ScatterInputs& inputs,
                            fg::PassForm form) {
     const MinmaxCpuFrame& state = env.minmax.frame();
-    const std::string variant = state.setup.directional
-                                    ? std::string("scatter_directional")
-                                    : "scatter_epipolar" + laneGroupSuffix(state);
-    return addScatterPass(graph, env, "minmax scatter", shaderFor(variant, form), inputs, form);
+    const std::string variant =
+        state.setup.directional ? std::string("directional") : "epipolar" + laneGroupSuffix(state);
+    if (state.samples.columns == 0) {
+        return addScatterPass(graph, env, "minmax scatter", shaderFor("scatter_" + variant, form),
+                              inputs, form);
+    }
+    // The samples' grid: a row per tree row, sampled in beta (minmax::RaySampleGrid).
+    ScatterInputs samples = inputs;
+    samples.width = state.samples.columns;
+    samples.height = state.setup.slices;
+    samples.target = {};
+    ScatterInputs pixels = inputs;
+    pixels.raySamples =
+        addScatterPass(graph, env, "minmax ray samples", shaderFor("ray_samples_" + variant, form),
+                       samples, form, "ray-samples");
+    return addScatterPass(graph, env, "minmax scatter",
+                          shaderFor("scatter_sampled_" + variant, form), pixels, form);
 }
 
 fg::ImageHandle addUnshadowedScatter(fg::FrameGraph& graph, const Env& env,

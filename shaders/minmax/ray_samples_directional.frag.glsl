@@ -1,0 +1,7 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Epipolar sampling: the walk at the samples (ray_samples.glsl).
+#define RAY_SAMPLES 1
+// Variant: directional light (closed-form lit runs).
+#define SCATTER_DIRECTIONAL 1
+#include "minmax/scatter.glsl"
