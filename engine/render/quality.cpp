@@ -85,6 +85,13 @@ QualitySettings qualitySettings(Method method, Quality quality) {
                 q.errorTarget = 1e-4;
                 q.termsCap = 8;
             }
+            // Epipolar sampling (the GPU passes only): at 512x512, every 4 pixels along a
+            // slice, window_room's frame 164 -> 105 ms for 0.224% -> 0.227% and canopy's 267 ->
+            // 176 ms for 0.373% -> 0.380% (docs/results.md, "Epipolar sampling"). High walks
+            // every pixel.
+            if (method == Method::Minmax && quality != Quality::High) {
+                q.sampleSpacing = quality == Quality::Draft ? 8.0 : 4.0;
+            }
             break;
     }
     return q;
@@ -111,6 +118,7 @@ std::string describeQuality(const QualitySettings& preset) {
     }
     add("SVD grid", preset.svdGrid);
     add("epipole angle", preset.epipoleAngle);
+    add("sample spacing", preset.sampleSpacing);
     add("shadow map", preset.shadowSize);
     return out;
 }
@@ -130,6 +138,7 @@ void applyQuality(RenderSettings& settings, const QualitySettings& preset) {
         m.gridGamma = *preset.svdGrid;
     }
     m.epipoleAngle = preset.epipoleAngle.value_or(m.epipoleAngle);
+    m.sampleSpacing = preset.sampleSpacing.value_or(m.sampleSpacing);
 }
 
 }  // namespace vs::render

@@ -39,6 +39,7 @@ struct QualitySettings {
     std::optional<uint32_t> termsCap;  ///< MinmaxSettings::automaticTermsCap
     std::optional<uint32_t> svdGrid;   ///< both sides of the SVD grid; 0: from the phase's |g|
     std::optional<double> epipoleAngle;
+    std::optional<double> sampleSpacing;  ///< MinmaxSettings::sampleSpacing (min-max only)
 };
 
 /// The preset `quality` of `method`. The reference has only its shadow map from it (the

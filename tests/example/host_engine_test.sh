@@ -54,9 +54,10 @@ grep -q "^$prefix/include/volshadow/volshadow.hpp$" "$work/headers.txt" ||
 # One size and set of settings for both programs. Small: CI runs this on 2 cores.
 settings=(--size 128x96 --shadow-size 256 --steps 64)
 # The host runs the library's defaults; `volshadow render`'s balanced preset differs from them
-# in its terms (the fewest below a 1e-4 residual, at most 8: window_room takes 8), so the render
-# is given the library's 4 (render/quality.cpp).
-library_defaults=(--terms 4)
+# in its terms (the fewest below a 1e-4 residual, at most 8: window_room takes 8) and its
+# epipolar sampling (every 4 pixels), so the render is given the library's 4 terms and a walk
+# per pixel (render/quality.cpp).
+library_defaults=(--terms 4 --sample-spacing 0)
 
 # compare A REF BOUND WHAT: `volshadow compare`'s relative L1 must stay below BOUND, with
 # no NaN/Inf on either side.

@@ -298,6 +298,48 @@ TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
     EXPECT_LT(ringError, restError) << "the pixels next to the switch worse than the rest";
 }
 
+// Epipolar sampling (minmax/ray_samples.hpp): a walk at samples every 4 pixels along each
+// slice, interpolated where a pixel's surface lies on its samples' line and its end's light
+// matches theirs, else the pixel's own walk. The error it adds to the walk's stays at what it
+// measured on the point and directional lights (window_room 0.331% -> 0.379%, canopy 1.354%
+// -> 1.410%); without the end's light test it added 2.9x and 2.6x that. At 96x72 the samples
+// are farthest apart in the scene's terms: at 512x512 it adds less (docs/results.md).
+TEST_F(Minmax, EpipolarSamplingAddsLittleToThePerPixelWalksError) {
+    const struct {
+        const char* name;
+        double measuredExcess;
+    } cases[] = {{"window_room.gltf", 4.83e-4}, {"canopy.gltf", 5.66e-4}};
+    for (const auto& [name, measuredExcess] : cases) {
+        SCOPED_TRACE(name);
+        const auto error = minmaxErrorAt96x72(context(), shipped(name));
+        const double walked = error([](MinmaxSettings& m) { m.sampleSpacing = 0.0; });
+        const double sampled = error([](MinmaxSettings& m) { m.sampleSpacing = 4.0; });
+        std::cout << name << ": a walk per pixel " << walked << ", sampled every 4 pixels "
+                  << sampled << " (adds " << sampled - walked << ")\n";
+        EXPECT_LT(sampled - walked, boundFromMeasured(measuredExcess));
+    }
+}
+
+// The compute form walks the pixels the samples do not serve after sorting them to the
+// group's first invocations; the fragment form walks them in place: the same image.
+TEST_F(Minmax, EpipolarSamplingFormsAgree) {
+    for (const char* name : {"window_room.gltf", "canopy.gltf"}) {
+        SCOPED_TRACE(name);
+        const scene::Scene scene = shipped(name);
+        render::Renderer renderer(context(), scene);
+        render::RenderSettings s = scatterSettings(render::Method::Minmax, 64, 48);
+        s.minmax.sampleSpacing = 4.0;
+        const render::FrameResult fragment = renderer.render(s);
+        s.path = fg::PassForm::Compute;
+        const render::FrameResult compute = renderer.render(s);
+        EXPECT_NE(fragment.graphText.find("\"minmax ray samples\" fragment"), std::string::npos)
+            << fragment.graphText;
+        EXPECT_NE(compute.graphText.find("\"minmax ray samples\" compute"), std::string::npos)
+            << compute.graphText;
+        EXPECT_LT(errorOf(compute.image, fragment.image), kRoundingFloor);
+    }
+}
+
 std::string graphOf(const char* sceneName) {
     const scene::Scene scene = shipped(sceneName);
     render::Renderer renderer(gpuContext(), scene);
@@ -329,6 +371,8 @@ TEST_F(Minmax, GraphHoldsOnlyThePassesEachSceneNeeds) {
 
     const std::string empty = graphOf("unshadowed.gltf");  // no geometry
     EXPECT_FALSE(runs(empty, "shadow-map +x")) << empty;
+    // The library's default walks every pixel: no samples.
+    EXPECT_FALSE(runs(colonnade, "minmax ray samples")) << colonnade;
 }
 
 }  // namespace

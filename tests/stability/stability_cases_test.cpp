@@ -1,6 +1,7 @@
 // The hard cases of algorithm.md section 11, one test per case (label `stability`). Each case
 // is a shipped scene (or a scene built in code) with its camera, light or medium moved to the
-// case, rendered with --method minmax, raymarch (fragment form) and raymarch (compute form).
+// case, rendered with --method minmax (a walk per pixel, and with the balanced preset's
+// epipolar sampling: its scatter AOV only), raymarch (fragment form) and raymarch (compute form).
 // Every case asserts
 //   - no NaN or Inf in any AOV (final, scatter, transmittance) of any method, and the
 //     transmittance in [0, 1];
@@ -35,6 +36,7 @@
 #include "gpu/gpu_fixture.hpp"
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
+#include "render/quality.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_validation.hpp"
 #include "stability/stability_support.hpp"
@@ -95,72 +97,73 @@ struct StabilityCase {
 struct MeasuredError {
     double minmax;
     double raymarch;
+    double minmaxSampled;  ///< min-max with epipolar sampling (kSampleSpacing)
 };
 
 const std::map<std::string, MeasuredError>& measuredErrors() {
     static const std::map<std::string, MeasuredError> table = {
-        {"epipole_centre_point", {0.0106, 0.00555}},
-        {"epipole_centre_spot", {0.0171, 0.0474}},
-        {"epipole_centre_directional", {0.00452, 0.00356}},
-        {"epipole_on_pixel_no_march_point", {0.00375, 0.00229}},
-        {"epipole_edge_pixel_point", {0.00521, 0.00289}},
-        {"epipole_edge_point", {0.00569, 0.00296}},
-        {"epipole_edge_directional", {0.00612, 0.00478}},
-        {"epipole_off_screen_spot", {0.00277, 0.00849}},
-        {"epipole_far_point", {0.0185, 0.00855}},
-        {"epipole_far_directional", {0.0141, 0.017}},
-        {"epipole_behind_point", {0.00621, 8.68e-05}},
-        {"epipole_behind_off_screen_point", {0.00557, 0.000108}},
-        {"epipole_behind_spot", {0.00888, 1.91e-05}},
-        {"epipole_behind_directional", {0.0199, 0.00283}},
-        {"epipole_infinity_directional", {0.0137, 0.0181}},
-        {"epipole_infinity_point", {0.00385, 1.62e-05}},
-        {"eye_near_point", {0.000461, 0.000461}},
-        {"eye_near_spot_inside", {0.000133, 0.000133}},
-        {"eye_near_spot_outside", {0.00181, 0.00181}},
-        {"flashlight_spot", {0.00153, 0.00107}},
-        {"eye_in_projector_cone", {0.00516, 0.0204}},
-        {"depth_0_point", {0, 0}},
-        {"depth_1e-6_point", {0.00805, 0.00448}},
-        {"depth_1_point", {0.00931, 0.00497}},
-        {"depth_20_point", {0.0149, 0.00713}},
-        {"depth_80_point", {0.0488, 0.00877}},
-        {"depth_1e-6_spot", {0.00275, 0.00833}},
-        {"depth_20_spot", {0.00502, 0.0121}},
-        {"depth_0_directional", {0, 0}},
-        {"depth_1e-6_directional", {0.0122, 0.0152}},
-        {"depth_80_directional", {0.055, 0.0618}},
-        {"sigma_s_0_point", {0, 0}},
-        {"g_-0.9_point", {0.0912, 0.000311}},
-        {"g_0_point", {0.00938, 0.00484}},
-        {"g_0.5_point", {0.0131, 0.00726}},
-        {"g_0.9_point", {0.0197, 0.00912}},
-        {"g_0.9_spot", {0.00351, 0.00994}},
-        {"g_0.9_directional", {0.0142, 0.0155}},
-        {"far_plane_spot", {0.00427, 0.00809}},
-        {"far_plane_unshadowed", {0.000364, 6.22e-06}},
-        {"near_zero_rays_point", {0.0113, 1.68e-07}},
-        {"near_zero_rays_spot", {0.0109, 1.68e-07}},
-        {"near_zero_rays_directional", {0.01, 1.78e-07}},
-        {"one_texel_occluder_point", {0.00128, 0.00335}},
-        {"one_texel_occluder_spot", {0.000547, 0.00289}},
-        {"dense_grate_spot", {0.00894, 0.0723}},
-        {"dense_grate_point", {0.0186, 0.0448}},
-        {"dense_grate_directional", {0.0115, 0.0155}},
-        {"rows_unlit_projector", {0.0142, 0.071}},
-        {"size_1x1_point", {0.0103, 0.00495}},
-        {"size_3x7_point", {0.00809, 0.00579}},
-        {"size_1000x10_point", {0.00805, 0.101}},
-        {"size_3x7_spot", {0.00486, 0.0188}},
-        {"size_1x1_directional", {0.0325, 0.0456}},
-        {"npot_map_777_slices_333_point", {0.0155, 0.00554}},
-        {"npot_map_333_slices_777_spot", {0.0185, 0.0711}},
-        {"npot_map_777_slices_333_directional", {0.0211, 0.0166}},
-        {"scale_1e-3_point", {0.00938, 0.00484}},
-        {"scale_1e4_point", {0.00938, 0.00484}},
-        {"scale_1e4_spot", {0.0142, 0.071}},
-        {"scale_1e-3_directional", {0.014, 0.017}},
-        {"scale_1e4_directional", {0.014, 0.017}},
+        {"epipole_centre_point", {0.0106, 0.00555, 0.00782}},
+        {"epipole_centre_spot", {0.0171, 0.0474, 0.0195}},
+        {"epipole_centre_directional", {0.00452, 0.00356, 0.00483}},
+        {"epipole_on_pixel_no_march_point", {0.00375, 0.00229, 0.00329}},
+        {"epipole_edge_pixel_point", {0.00521, 0.00289, 0.00477}},
+        {"epipole_edge_point", {0.00569, 0.00296, 0.00456}},
+        {"epipole_edge_directional", {0.00612, 0.00478, 0.00648}},
+        {"epipole_off_screen_spot", {0.00277, 0.00849, 0.004}},
+        {"epipole_far_point", {0.0185, 0.00855, 0.0107}},
+        {"epipole_far_directional", {0.0141, 0.017, 0.0148}},
+        {"epipole_behind_point", {0.00621, 8.68e-05, 0.00665}},
+        {"epipole_behind_off_screen_point", {0.00557, 0.000108, 0.00566}},
+        {"epipole_behind_spot", {0.00888, 1.91e-05, 0.00918}},
+        {"epipole_behind_directional", {0.0199, 0.00283, 0.0213}},
+        {"epipole_infinity_directional", {0.0137, 0.0181, 0.0148}},
+        {"epipole_infinity_point", {0.00385, 1.62e-05, 0.00387}},
+        {"eye_near_point", {0.000461, 0.000461, 0.000461}},
+        {"eye_near_spot_inside", {0.000133, 0.000133, 0.000133}},
+        {"eye_near_spot_outside", {0.00181, 0.00181, 0.00181}},
+        {"flashlight_spot", {0.00153, 0.00107, 0.00153}},
+        {"eye_in_projector_cone", {0.00516, 0.0204, 0.00556}},
+        {"depth_0_point", {0, 0, 0}},
+        {"depth_1e-6_point", {0.00805, 0.00448, 0.00593}},
+        {"depth_1_point", {0.00931, 0.00497, 0.00712}},
+        {"depth_20_point", {0.0149, 0.00713, 0.012}},
+        {"depth_80_point", {0.0488, 0.00877, 0.054}},
+        {"depth_1e-6_spot", {0.00275, 0.00833, 0.00398}},
+        {"depth_20_spot", {0.00502, 0.0121, 0.0144}},
+        {"depth_0_directional", {0, 0, 0}},
+        {"depth_1e-6_directional", {0.0122, 0.0152, 0.0134}},
+        {"depth_80_directional", {0.055, 0.0618, 0.055}},
+        {"sigma_s_0_point", {0, 0, 0}},
+        {"g_-0.9_point", {0.0912, 0.000311, 0.0903}},
+        {"g_0_point", {0.00938, 0.00484, 0.0073}},
+        {"g_0.5_point", {0.0131, 0.00726, 0.00936}},
+        {"g_0.9_point", {0.0197, 0.00912, 0.017}},
+        {"g_0.9_spot", {0.00351, 0.00994, 0.00741}},
+        {"g_0.9_directional", {0.0142, 0.0155, 0.0149}},
+        {"far_plane_spot", {0.00427, 0.00809, 0.00469}},
+        {"far_plane_unshadowed", {0.000364, 6.22e-06, 0.00029}},
+        {"near_zero_rays_point", {0.0113, 1.68e-07, 0.00992}},
+        {"near_zero_rays_spot", {0.0109, 1.68e-07, 0.00938}},
+        {"near_zero_rays_directional", {0.01, 1.78e-07, 0.0026}},
+        {"one_texel_occluder_point", {0.00128, 0.00335, 0.00273}},
+        {"one_texel_occluder_spot", {0.000547, 0.00289, 0.00127}},
+        {"dense_grate_spot", {0.00894, 0.0723, 0.00947}},
+        {"dense_grate_point", {0.0186, 0.0448, 0.0102}},
+        {"dense_grate_directional", {0.0115, 0.0155, 0.00502}},
+        {"rows_unlit_projector", {0.0142, 0.071, 0.0169}},
+        {"size_1x1_point", {0.0103, 0.00495, 0.00198}},
+        {"size_3x7_point", {0.00809, 0.00579, 0.00639}},
+        {"size_1000x10_point", {0.00805, 0.101, 0.00694}},
+        {"size_3x7_spot", {0.00486, 0.0188, 0.0392}},
+        {"size_1x1_directional", {0.0325, 0.0456, 0.0325}},
+        {"npot_map_777_slices_333_point", {0.0155, 0.00554, 0.0127}},
+        {"npot_map_333_slices_777_spot", {0.0185, 0.0711, 0.0214}},
+        {"npot_map_777_slices_333_directional", {0.0211, 0.0166, 0.0218}},
+        {"scale_1e-3_point", {0.00938, 0.00484, 0.00731}},
+        {"scale_1e4_point", {0.00938, 0.00484, 0.0073}},
+        {"scale_1e4_spot", {0.0142, 0.071, 0.0169}},
+        {"scale_1e-3_directional", {0.014, 0.017, 0.0148}},
+        {"scale_1e4_directional", {0.014, 0.017, 0.0148}},
     };
     return table;
 }
@@ -280,6 +283,9 @@ constexpr const char* kOnePixel =
     "one pixel: no averaging over an image; one ray through many shafts at 1024 columns "
     "(min-max) or 256 steps (ray march)";
 constexpr const char* kGrate = "160 bars of 2 texels: 256 steps undersample the grate";
+constexpr const char* kTinySampled =
+    "3x7 pixels of a projector's pattern: min-max with epipolar sampling every 4 pixels "
+    "interpolates across the pattern between two or three samples a slice (3.9%; 0.49% walked)";
 
 void steps4096(render::RenderSettings& s) {
     s.steps = 4096;
@@ -556,6 +562,7 @@ const std::vector<StabilityCase>& cases() {
              .reportedResidual = 0.03});
         add({.name = "size_3x7_spot",
              .make = [](const Size&) { return projector(); },
+             .why = kTinySampled,
              .size = {3, 7}});
         add({.name = "size_1x1_directional",
              .make = [](const Size&) { return canopy(); },
@@ -633,7 +640,16 @@ struct MethodRun {
     fg::PassForm path;
     double bound;
     double remedyBound;
+    /// Min-max with epipolar sampling at the balanced preset's spacing: its scatter only, its
+    /// error and scaling; the bound's own checks belong to the walk's run (a sample that hits
+    /// the bound hands its pixels their own walks, so the bound moves which pixels interpolate).
+    bool sampled = false;
 };
+
+// The balanced preset's spacing (render/quality.cpp).
+const double kSampleSpacing =
+    render::qualitySettings(render::Method::Minmax, render::Quality::Balanced)
+        .sampleSpacing.value();
 
 TEST_P(Stability, FiniteAccurateAndBounded) {
     const StabilityCase& c = GetParam();
@@ -647,6 +663,9 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
     const bool reasoned = std::string(c.why).size() > 0;
     const double minmaxBound = reasoned ? boundFromMeasured(measured.minmax)
                                         : std::min(boundFromMeasured(measured.minmax), kMinmax);
+    const double sampledBound = reasoned
+                                    ? boundFromMeasured(measured.minmaxSampled)
+                                    : std::min(boundFromMeasured(measured.minmaxSampled), kMinmax);
     const double raymarchBound = reasoned
                                      ? boundFromMeasured(measured.raymarch)
                                      : std::min(boundFromMeasured(measured.raymarch), kRaymarch);
@@ -654,8 +673,10 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
         << "a case measured beyond the default bounds needs a reason";
     const scene::Scene scene = c.make(c.size);
     render::Renderer renderer(context(), scene);
-    const auto settings = [&](render::Method method, render::Aov aov, fg::PassForm path) {
+    const auto settings = [&](render::Method method, render::Aov aov, fg::PassForm path,
+                              bool sampled = false) {
         render::RenderSettings s = settingsFor(method, c.size.width, c.size.height, aov, path);
+        s.minmax.sampleSpacing = sampled ? kSampleSpacing : 0.0;
         if (c.tune) {
             c.tune(s);
         }
@@ -695,6 +716,8 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
 
     const MethodRun runs[] = {
         {"minmax", render::Method::Minmax, fg::PassForm::Fragment, minmaxBound, kMinmax},
+        {"minmax_sampled", render::Method::Minmax, fg::PassForm::Fragment, sampledBound, kMinmax,
+         true},
         {"raymarch_fragment", render::Method::Raymarch, fg::PassForm::Fragment, raymarchBound,
          kRaymarch},
         {"raymarch_compute", render::Method::Raymarch, fg::PassForm::Compute, raymarchBound,
@@ -703,7 +726,11 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
     for (const MethodRun& run : runs) {
         for (const render::Aov aov :
              {render::Aov::Final, render::Aov::Transmittance, render::Aov::Scatter}) {
-            const render::FrameResult frame = renderer.render(settings(run.method, aov, run.path));
+            if (run.sampled && aov != render::Aov::Scatter) {
+                continue;
+            }
+            const render::FrameResult frame =
+                renderer.render(settings(run.method, aov, run.path, run.sampled));
             EXPECT_EQ(countNonFinite(frame.image), 0u)
                 << run.label << " " << render::toString(aov) << ": NaN or Inf";
             if (run.method == render::Method::Raymarch) {
@@ -730,7 +757,8 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                 if (unscaledRenderer) {
                     // scaleScene(k) multiplies the radiance by radianceScale(k): undo it.
                     const FloatImage unscaled =
-                        unscaledRenderer->render(settings(run.method, aov, run.path)).image;
+                        unscaledRenderer->render(settings(run.method, aov, run.path, run.sampled))
+                            .image;
                     const double scaleError =
                         compareImages(scaled(frame.image, 1.0 / radianceScale(scene, c.scale)),
                                       unscaled)
@@ -739,7 +767,7 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                         << run.label << " against the unscaled scene";
                     line += fmt::format(" (scales {:.3g})", scaleError);
                 }
-                if (withoutRenderer) {
+                if (withoutRenderer && !run.sampled) {
                     const double withoutError =
                         compareImages(
                             withoutRenderer->render(settings(run.method, aov, run.path)).image,
@@ -750,7 +778,7 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                     line += fmt::format(" (without {:.3g})", withoutError);
                 }
                 if (c.remedy && !black && run.bound > run.remedyBound &&
-                    run.path == fg::PassForm::Fragment) {
+                    run.path == fg::PassForm::Fragment && !run.sampled) {
                     render::RenderSettings s = settings(run.method, aov, run.path);
                     c.remedy(s);
                     const double remedied =
@@ -759,7 +787,7 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                     line += fmt::format(" (remedy {:.3g})", remedied);
                 }
             }
-            if (run.method != render::Method::Minmax || !scene.medium) {
+            if (run.method != render::Method::Minmax || !scene.medium || run.sampled) {
                 continue;
             }
             // Bound hits: as the case expects, and none unreported.

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "minmax/epipolar_setup.hpp"
 #include "minmax/minmax_settings.hpp"
+#include "minmax/ray_samples.hpp"
 #include "reference/camera_rays.hpp"
 #include "support/shipped_scenes.hpp"
 #include "support/test_scenes.hpp"
@@ -81,6 +82,16 @@ TEST(MinmaxSettings, ValidationNamesTheField) {
     expectField(s, "minmax.outerColumnRatio");
     s.outerColumnRatio = 65.0;
     expectField(s, "minmax.outerColumnRatio");
+    s = {};
+    s.sampleSpacing = 0.5;
+    expectField(s, "minmax.sampleSpacing");
+    s.sampleSpacing = 65.0;
+    expectField(s, "minmax.sampleSpacing");
+    s = {};
+    s.sampleDepthTolerance = -0.01;
+    expectField(s, "minmax.sampleDepthTolerance");
+    s.sampleDepthTolerance = 1.0;
+    expectField(s, "minmax.sampleDepthTolerance");
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.5), 64u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(-0.7), 128u);
     EXPECT_EQ(vs::minmax::svdGridForPhase(0.9), 256u);
@@ -393,4 +404,26 @@ TEST(SceneBounds, DistanceInsideIsWhereTheRayLeavesTheBox) {
     EXPECT_DOUBLE_EQ(distanceInside(box, {5, 0, 0}, {0, 0, 1}, 100.0), 0.0);
     EXPECT_DOUBLE_EQ(distanceInside(box, {0, 0, 0}, {0, 0, 1}, 1.0), 1.0);
     EXPECT_DOUBLE_EQ(distanceInside({}, {0, 0, 0}, {0, 0, 1}, 100.0), 0.0);
+}
+
+// Epipolar sampling's grid (minmax/ray_samples.hpp): a row spans the pixel rays' beta range in
+// steps of `spacing` pixels at the image centre's pixel angle, 2 tan(yfov / 2) / height: ceil(
+// range / (spacing x that angle)) + 1 samples, the last at betaMax; spacing 0 samples nothing.
+TEST(RaySamples, ARowCoversTheBetaRangeAtTheSpacing) {
+    const vs::scene::Scene scene = vs::test::occluderScene(vs::scene::LightType::Point);
+    const vs::minmax::EpipolarSetup setup =
+        vs::minmax::makeEpipolarSetup(scene, 200, 100, vs::minmax::MinmaxSettings{});
+    const double range = setup.betaMax - setup.betaMin;
+    ASSERT_GT(range, 0.1);
+    const double pixelAngle = 2.0 * std::tan(0.5 * scene.camera.yfov) / 100.0;
+    for (const double spacing : {1.0, 4.0, 8.0}) {
+        SCOPED_TRACE(spacing);
+        const vs::minmax::RaySampleGrid grid =
+            vs::minmax::raySampleGrid(setup, scene.camera.yfov, spacing);
+        EXPECT_EQ(grid.columns, uint32_t(std::ceil(range / (pixelAngle * spacing))) + 1);
+        EXPECT_DOUBLE_EQ(grid.betaStart, setup.betaMin);
+        EXPECT_NEAR(grid.betaStart + (grid.columns - 1) * grid.betaStep, setup.betaMax, 1e-12);
+        EXPECT_DOUBLE_EQ(grid.margin, 3.0 * spacing + 2.0);
+    }
+    EXPECT_EQ(vs::minmax::raySampleGrid(setup, scene.camera.yfov, 0.0).columns, 0u);
 }

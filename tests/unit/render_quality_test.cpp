@@ -60,6 +60,28 @@ TEST(Quality, ADirectionalLightGetsFourTimesTheColumnsUpToTheTextureLimit) {
     }
 }
 
+// Epipolar sampling: every 8 pixels at draft, 4 at balanced, a walk per pixel at high; the
+// GPU min-max passes only (incremental integration runs on the CPU).
+TEST(Quality, DraftAndBalancedSampleAlongTheSlices) {
+    const struct {
+        Quality quality;
+        std::optional<double> spacing;
+    } expected[] = {{Quality::Draft, 8.0}, {Quality::Balanced, 4.0}, {Quality::High, {}}};
+    for (const auto& e : expected) {
+        SCOPED_TRACE(vs::render::toString(e.quality));
+        const vs::render::QualitySettings q =
+            vs::render::qualitySettings(Method::Minmax, e.quality);
+        EXPECT_EQ(q.sampleSpacing, e.spacing);
+        vs::render::RenderSettings s;
+        vs::render::applyQuality(s, q);
+        EXPECT_EQ(s.minmax.sampleSpacing, e.spacing.value_or(0.0));
+        EXPECT_EQ(vs::render::describeQuality(q).find("sample spacing") != std::string::npos,
+                  e.spacing.has_value())
+            << vs::render::describeQuality(q);
+        EXPECT_FALSE(vs::render::qualitySettings(Method::Incremental, e.quality).sampleSpacing);
+    }
+}
+
 // A preset whose directional columns were reset (a --columns given alone) leaves the setting
 // at the caller's value and says nothing of it.
 TEST(Quality, AResetDirectionalColumnsIsLeftToTheCaller) {

@@ -225,8 +225,8 @@ void addCommonOptions(CLI::App& command, CommonOptions& o) {
         .add_option(flagFor("--sample-spacing", "minmax.sampleSpacing"), m.sampleSpacing,
                     "epipolar sampling: walk at samples this many pixels apart along each slice "
                     "and interpolate between them where the surface distance is continuous, "
-                    "1..64; 0: a walk per pixel")
-        ->capture_default_str()
+                    "1..64; 0: a walk per pixel (default: the --quality preset's, 8 at draft, "
+                    "4 at balanced, 0 at high)")
         ->group(mm);
     command
         .add_option(flagFor("--sample-depth-tolerance", "minmax.sampleDepthTolerance"),
@@ -345,7 +345,8 @@ render::RenderSettings resolveSettings(CommonOptions& o) {
         preset.directionalColumns = 0;
     }
     for (auto [flag, field] : {std::pair{"--error-target", &preset.errorTarget},
-                               std::pair{"--epipole-angle", &preset.epipoleAngle}}) {
+                               std::pair{"--epipole-angle", &preset.epipoleAngle},
+                               std::pair{"--sample-spacing", &preset.sampleSpacing}}) {
         if (given(flag)) {
             field->reset();
         }

@@ -56,10 +56,10 @@ struct ScatterInputs {
     uint32_t width = 0;
     uint32_t height = 0;
     fg::ImageHandle surfaceDistance;
-    fg::ImageHandle tree;    ///< the walk only
-    fg::ImageHandle bTable;  ///< invalid for a directional light
-    fg::ImageHandle prefix;  ///< P, or the per-row sums
-    fg::ImageHandle target;  ///< written when valid, else a new "scatter"
+    fg::ImageHandle tree;        ///< the walk only
+    fg::ImageHandle bTable;      ///< invalid for a directional light
+    fg::ImageHandle prefix;      ///< P, or the per-row sums
+    fg::ImageHandle target;      ///< written when valid, else a new "scatter"
     fg::ImageHandle raySamples;  ///< epipolar sampling's samples, read by the pixels' pass
 };
 /// The walk ("minmax scatter"); with epipolar sampling on (the frame's RaySampleGrid), the

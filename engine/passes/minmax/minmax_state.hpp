@@ -34,11 +34,11 @@ struct MinmaxCpuFrame {
     minmax::EpipolarSetup setup;
     std::shared_ptr<const TableSet> tableSet;  ///< point and spot lights
     MinmaxUniforms uniforms{};
-    bool textured = false;        ///< spot light: per-row prefix sums of Gamma_i T
-    uint32_t prefixStride = 1;    ///< columns a texel of the per-row sums (kFalloffStride)
-    bool epipolePass = false;     ///< some pixel is ray-marched instead of traversed
-    TreeAtlas atlas;              ///< where S and each tree level sit
-    bool tablesComputed = false;  ///< the tables were made for this frame, not cached
+    bool textured = false;          ///< spot light: per-row prefix sums of Gamma_i T
+    uint32_t prefixStride = 1;      ///< columns a texel of the per-row sums (kFalloffStride)
+    bool epipolePass = false;       ///< some pixel is ray-marched instead of traversed
+    TreeAtlas atlas;                ///< where S and each tree level sit
+    bool tablesComputed = false;    ///< the tables were made for this frame, not cached
     minmax::RaySampleGrid samples;  ///< epipolar sampling's grid (0 columns: a walk per pixel)
 
     const minmax::ScatteringTables* tables() const {
