@@ -34,6 +34,26 @@ vec3 projectRay(vec3 v) {
                 z);
 }
 
+// The surface distance at pixel coordinates p, bilinear between the four pixel centres around
+// it: a sample's ray passes between pixel centres, and on a surface seen at a grazing angle
+// the nearest centre's distance is a pixel's gradient off (colonnade's floor: 0.321% -> 0.297%
+// against the walk's 0.278% at 512x512). Where one of the four meets no surface (0), the
+// nearest; a sample off screen takes the edge's. An edge among the four gives a length no
+// pixel's matches, so the pixels there walk.
+float surfaceDistanceBetween(vec2 p) {
+    vec2 q = clamp(p, vec2(0.5), frame.imageSize.xy - 0.5) - 0.5;
+    vec2 i = min(floor(q), max(frame.imageSize.xy - 2.0, 0.0));
+    vec2 f = q - i;
+    float a = surfaceDistanceAt(i + vec2(0.5, 0.5));
+    float b = surfaceDistanceAt(i + vec2(1.5, 0.5));
+    float c = surfaceDistanceAt(i + vec2(0.5, 1.5));
+    float d = surfaceDistanceAt(i + vec2(1.5, 1.5));
+    if (!(min(min(a, b), min(c, d)) > 0.0)) {
+        return surfaceDistanceAt(clamp(p, vec2(0.5), frame.imageSize.xy - 0.5));
+    }
+    return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+
 vec4 raySample(vec2 centre) {
     float alpha = mm.alphaStart + centre.y / mm.slices * mm.alphaSpan;
     float beta = mm.sampleBetaStart + (centre.x - 0.5) * mm.sampleBetaStep;
@@ -43,8 +63,7 @@ vec4 raySample(vec2 centre) {
         any(greaterThan(p.xy, frame.imageSize.xy + mm.sampleMargin)) || marchedPixel(v)) {
         return vec4(0.0);
     }
-    // A sample off screen takes the surface of the nearest pixel: the length check decides.
-    float surface = surfaceDistanceAt(clamp(p.xy, vec2(0.5), frame.imageSize.xy - 0.5));
+    float surface = surfaceDistanceBetween(p.xy);
     vec4 walked = minmaxWalk(v, surface);
     if (walked.a > 1.5) {
         return vec4(0.0);  // the walk hit its bound: the pixels around walk their own rays

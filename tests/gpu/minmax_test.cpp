@@ -301,14 +301,14 @@ TEST_F(Minmax, NoSeamAtTheEpipoleSwitch) {
 // Epipolar sampling (minmax/ray_samples.hpp): a walk at samples every 4 pixels along each
 // slice, interpolated where a pixel's surface lies on its samples' line and its end's light
 // matches theirs, else the pixel's own walk. The error it adds to the walk's stays at what it
-// measured on the point and directional lights (window_room 0.331% -> 0.379%, canopy 1.354%
+// measured on the point and directional lights (window_room 0.331% -> 0.378%, canopy 1.354%
 // -> 1.410%); without the end's light test it added 2.9x and 2.6x that. At 96x72 the samples
 // are farthest apart in the scene's terms: at 512x512 it adds less (docs/results.md).
 TEST_F(Minmax, EpipolarSamplingAddsLittleToThePerPixelWalksError) {
     const struct {
         const char* name;
         double measuredExcess;
-    } cases[] = {{"window_room.gltf", 4.83e-4}, {"canopy.gltf", 5.66e-4}};
+    } cases[] = {{"window_room.gltf", 4.78e-4}, {"canopy.gltf", 5.62e-4}};
     for (const auto& [name, measuredExcess] : cases) {
         SCOPED_TRACE(name);
         const auto error = minmaxErrorAt96x72(context(), shipped(name));
