@@ -86,9 +86,9 @@ QualitySettings qualitySettings(Method method, Quality quality) {
                 q.termsCap = 8;
             }
             // Epipolar sampling (the GPU passes only): at 512x512, every 4 pixels along a
-            // slice, window_room's frame 164 -> 105 ms for 0.224% -> 0.227% and canopy's 267 ->
-            // 176 ms for 0.373% -> 0.380% (docs/results.md, "Epipolar sampling"). High walks
-            // every pixel.
+            // slice, window_room's frame 157 -> 116 ms for 0.224% -> 0.226% and canopy's 265 ->
+            // 183 ms for 0.373% -> 0.379%, 2.1x and 2.6x faster at 1024x1024 (docs/results.md,
+            // "Epipolar sampling"). High walks every pixel.
             if (method == Method::Minmax && quality != Quality::High) {
                 q.sampleSpacing = quality == Quality::Draft ? 8.0 : 4.0;
             }

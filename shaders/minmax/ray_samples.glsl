@@ -5,10 +5,10 @@
 // surface it meets on screen. Its RGB is the walk's radiance times sampleWeight; its alpha the
 // ray's length, negated when the ray's end is shadowed, and 0 where no pixel may use it (a ray
 // left to the epipole pass, behind the camera, off screen by more than mm.sampleMargin pixels,
-// or whose walk hit its bound). With
-// SAMPLED_SCATTER, "minmax scatter": a pixel takes the two samples of its row around its beta
-// when both lengths are within mm.sampleTolerance of its own, linear in beta, and walks its
-// own ray otherwise.
+// or whose walk hit its bound). With SAMPLED_SCATTER, "minmax scatter": a pixel takes the two
+// samples of its row around its beta, linear in beta, when their lengths interpolated are its
+// own within mm.sampleTolerance and their ends' light is its end's (fromSamples), and walks
+// its own ray otherwise.
 
 // What the samples interpolate is the radiance times this factor of the ray's beta: the
 // factor of the radiance that the ray's angle alone sets and that is steep near the epipole
