@@ -49,12 +49,17 @@ expect "the default point merges its lists" 0 "raymarch default\+steps\+shadow-s
 expect "no shadow-map knob without geometry" 0 "^unshadowed: 4 points$" -- "$bin" sweep unshadowed "${ray[@]}" --list
 expect "the joint grid multiplies its lists: 3 x 2 x 2, the default among them" 0 "^colonnade: 12 points$" -- "$bin" sweep colonnade --methods raymarch --no-presets --knob steps=256 --knob shadow-size=1024 --knob path=fragment --knob grid.steps=8,16,256 --knob grid.raymarch-shadow-size=512,1024 --knob grid.path=fragment,compute --list
 expect "presets only: three a method" 0 "^colonnade: 6 points$" -- "$bin" sweep colonnade --methods minmax,raymarch --presets-only --list
-expect "a directional light has no SVD knobs" 0 "^canopy: 1 points$" -- "$bin" sweep canopy --methods minmax --no-grid --no-presets --knob slices=1024 --knob columns=1024 --knob terms=2,3 --knob svd-grid=32 --knob epipole-angle=0.02 --knob shadow-size=1024 --list
+expect "a directional light has no SVD knobs" 0 "^canopy: 1 points$" -- "$bin" sweep canopy --methods minmax --no-grid --no-presets --knob slices=1024 --knob columns=1024 --knob terms=2,3 --knob svd-grid=32 --knob epipole-angle=0.02 --knob sample-spacing=0 --knob shadow-size=1024 --list
+the_defaults=(--methods minmax --no-grid --no-presets --knob slices=1024 --knob columns=1024 --knob terms=4 --knob svd-grid=0 --knob epipole-angle=0.02 --knob shadow-size=1024 --knob sample-spacing=2,4)
+expect "epipolar sampling: a point a spacing where shadows are walked" 0 "^colonnade: 3 points$" -- "$bin" sweep colonnade "${the_defaults[@]}" --list
+expect "the spacing's point says its spacing" 0 "minmax sample-spacing: .* spacing 4$" -- "$bin" sweep colonnade "${the_defaults[@]}" --list
+expect "no spacing points without shadows (no walk)" 0 "^unshadowed: 1 points$" -- "$bin" sweep unshadowed "${the_defaults[@]}" --list
 
 # A real sweep, small: a bare model gets a light and a fog, every point is measured.
 box="$src/tests/data/scenes/box_on_plane.gltf"
 small=(--size 32x32 --error-size 16x16 --frames 1 --no-grid --no-presets
     --knob slices=64 --knob columns=64 --knob terms=2 --knob svd-grid=32 --knob epipole-angle=0.02
+    --knob sample-spacing=0
     --knob shadow-size=256 --knob steps=8,32 --knob path=compute
     --knob incremental.slices=64 --knob incremental.columns=1024 --knob incremental.terms=4)
 expect "a sweep of a bare glTF model" 0 "box_on_plane: 13 points in" -- "$bin" sweep "$box" "${small[@]}" --out "$work/out"

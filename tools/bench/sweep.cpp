@@ -91,12 +91,12 @@ std::string describe(const SweepPoint& p) {
         return fmt::format("raymarch {} steps, {} path, {} map", s.steps,
                            s.path == fg::PassForm::Compute ? "compute" : "fragment", s.shadowSize);
     }
-    return fmt::format("{} {}x{}{} terms {} grid {} angle {} map {}", render::toString(p.method),
-                       m.slices, m.columns,
+    return fmt::format("{} {}x{}{} terms {} grid {} angle {} spacing {} map {}",
+                       render::toString(p.method), m.slices, m.columns,
                        m.directionalColumns == 0
                            ? std::string()
                            : fmt::format(" (directional {})", m.directionalColumns),
-                       m.terms, m.gridBeta, m.epipoleAngle, s.shadowSize);
+                       m.terms, m.gridBeta, m.epipoleAngle, m.sampleSpacing, s.shadowSize);
 }
 
 /// The error and the timing of one point into `row`.

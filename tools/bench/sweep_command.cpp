@@ -165,10 +165,11 @@ int runSweep(const SweepOptions& o, const std::string& commandLine) {
                 const render::RenderSettings& s = p.settings;
                 fmt::print(
                     "  {} {}: shadow {} steps {} path {} slices {} columns {} terms {} "
-                    "grid {} angle {}\n",
+                    "grid {} angle {} spacing {}\n",
                     render::toString(p.method), p.knobs, s.shadowSize, s.steps,
                     s.path == fg::PassForm::Compute ? "compute" : "fragment", s.minmax.slices,
-                    s.minmax.columns, s.minmax.terms, s.minmax.gridBeta, s.minmax.epipoleAngle);
+                    s.minmax.columns, s.minmax.terms, s.minmax.gridBeta, s.minmax.epipoleAngle,
+                    s.minmax.sampleSpacing);
             }
         }
         return kExitOk;

@@ -75,6 +75,8 @@ void setKnob(RenderSettings& s, const std::string& knob, double value) {
         m.gridGamma = count;
     } else if (knob == "epipole-angle") {
         m.epipoleAngle = value;
+    } else if (knob == "sample-spacing") {
+        m.sampleSpacing = value;
     } else if (knob == "shadow-size") {
         s.shadowSize = count;
     } else if (knob == "steps") {
@@ -102,9 +104,10 @@ std::string baseName(const std::string& name) {
 std::string keyOf(const SweepPoint& p) {
     const RenderSettings& s = p.settings;
     const minmax::MinmaxSettings& m = s.minmax;
-    return fmt::format("{} {} {} {} {} {} {} {} {} {} {}", render::toString(p.method),
+    return fmt::format("{} {} {} {} {} {} {} {} {} {} {} {}", render::toString(p.method),
                        static_cast<int>(s.path), s.shadowSize, s.steps, m.slices, m.columns,
-                       m.directionalColumns, m.terms, m.gridBeta, m.gridGamma, m.epipoleAngle);
+                       m.directionalColumns, m.terms, m.gridBeta, m.gridGamma, m.epipoleAngle,
+                       m.sampleSpacing);
 }
 
 class Planner {
@@ -120,6 +123,9 @@ public:
     bool matters(const std::string& knob) const {
         if (knob == "terms" || knob == "svd-grid") {
             return traits_.hasSvdTables;
+        }
+        if (knob == "sample-spacing") {
+            return traits_.hasShadowMap;  // without shadows one pass sums each ray: no walk
         }
         return knob != "shadow-size" || traits_.hasShadowMap;
     }
@@ -260,6 +266,12 @@ SweepKnobs defaultKnobs(bool dense) {
              pick({32, 128, 256}, {16, 32, 64, 128, 256, 512})),
         list("epipole-angle", "min-max near-epipole march angle in radians, alone",
              pick({0.005, 0.08}, {0.0025, 0.005, 0.01, 0.04, 0.08, 0.16})),
+        // Epipolar sampling's error depends on the image's size: its points need
+        // --error-size at the timed size to be fair (docs/results.md, "Epipolar sampling").
+        list("sample-spacing",
+             "min-max epipolar sampling, pixels between samples along a slice, alone (0: a "
+             "walk per pixel)",
+             pick({2, 4, 8}, {1, 2, 3, 4, 6, 8, 12, 16})),
         list("shadow-size", "shadow-map side, alone (min-max and ray march)",
              pick({512, 2048}, {256, 512, 2048, 4096})),
         list("steps", "ray-march steps, alone",
@@ -304,8 +316,8 @@ std::vector<SweepPoint> planSweep(const SweepKnobs& knobs, const SceneTraits& tr
         }
     }
     if (planner.wants(Method::Minmax)) {
-        for (const char* name :
-             {"slices", "columns", "terms", "svd-grid", "epipole-angle", "shadow-size"}) {
+        for (const char* name : {"slices", "columns", "terms", "svd-grid", "epipole-angle",
+                                 "sample-spacing", "shadow-size"}) {
             planner.oneAtATime(Method::Minmax, name);
         }
         if (knobs.grid) {

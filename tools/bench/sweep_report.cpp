@@ -25,14 +25,17 @@ nlohmann::json settingsJson(const SweepPoint& p, const std::string& light) {
     json["terms"] = m.terms;
     json["svd_grid"] = m.gridBeta;  // 0: chosen from the phase function's |g|
     json["epipole_angle"] = m.epipoleAngle;
+    if (p.method == render::Method::Minmax) {
+        json["sample_spacing"] = m.sampleSpacing;  // 0: a walk per pixel; the GPU passes only
+    }
     return json;
 }
 
 constexpr const char* kColumns[] = {
-    "scene",          "light",       "method",   "knobs",      "path",     "shadow_size",
-    "steps",          "slices",      "columns",  "terms",      "svd_grid", "epipole_angle",
-    "error_same_map", "error_exact", "frame_ms", "scatter_ms", "cpu_ms",   "svd_terms_used",
-    "marched_pixels", "bound_hits",  "seconds"};
+    "scene",          "light",          "method",      "knobs",    "path",       "shadow_size",
+    "steps",          "slices",         "columns",     "terms",    "svd_grid",   "epipole_angle",
+    "sample_spacing", "error_same_map", "error_exact", "frame_ms", "scatter_ms", "cpu_ms",
+    "svd_terms_used", "marched_pixels", "bound_hits",  "seconds"};
 
 std::string cell(const nlohmann::json& settings, const char* key) {
     if (!settings.contains(key)) {
@@ -54,12 +57,13 @@ std::string sweepCsv(const SweepResult& result) {
         const nlohmann::json s = settingsJson(r.point, result.light);
         const bool minmax = r.point.method == render::Method::Minmax;
         out += fmt::format(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{:.6g},{:.4f},{:.4f},{:.4f},{},{},{},{:.2f}"
-            "\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{:.6g},{:.6g},{:.4f},{:.4f},{:.4f},{},{},{},"
+            "{:.2f}\n",
             result.name, result.light, render::toString(r.point.method), r.point.knobs,
             cell(s, "path"), cell(s, "shadow_size"), cell(s, "steps"), cell(s, "slices"),
             cell(s, "columns"), cell(s, "terms"), cell(s, "svd_grid"), cell(s, "epipole_angle"),
-            r.errorSameMap, r.errorExact, r.frameMs, r.scatterMs, r.cpuMs,
+            cell(s, "sample_spacing"), r.errorSameMap, r.errorExact, r.frameMs, r.scatterMs,
+            r.cpuMs,
             r.point.method == render::Method::Raymarch ? std::string()
                                                        : fmt::format("{}", r.svdTerms),
             minmax ? fmt::format("{}", r.minmax.marchedPixels) : std::string(),

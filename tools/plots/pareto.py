@@ -15,7 +15,7 @@ TIMES = ("frame_ms", "scatter_ms")
 
 _NUMBERS = {
     "shadow_size", "steps", "slices", "columns", "terms", "svd_grid", "epipole_angle",
-    "error_same_map", "error_exact", "frame_ms", "scatter_ms", "cpu_ms", "svd_terms_used",
+    "sample_spacing", "error_same_map", "error_exact", "frame_ms", "scatter_ms", "cpu_ms", "svd_terms_used",
     "marched_pixels", "bound_hits", "seconds",
 }
 
@@ -27,6 +27,8 @@ def read_points(path):
     for row in rows:
         for key in _NUMBERS & row.keys():
             row[key] = float(row[key]) if row[key] != "" else None
+        # Sweeps written before epipolar sampling walked every pixel.
+        row.setdefault("sample_spacing", 0.0)
     return rows
 
 
@@ -39,7 +41,7 @@ def default_shadow_size(points, method):
 
 
 SETTINGS = ("method", "path", "shadow_size", "steps", "slices", "columns", "terms", "svd_grid",
-            "epipole_angle")
+            "epipole_angle", "sample_spacing")
 
 
 def same_settings(points, point):

@@ -150,7 +150,8 @@ def summary(scenes, time_key):
     out.append("\n### One knob at a time (same-map error, ms per frame)\n")
     knobs = [("minmax", "slices", "slices"), ("minmax", "columns", "columns"),
              ("minmax", "terms", "terms"), ("minmax", "svd-grid", "svd_grid"),
-             ("minmax", "epipole-angle", "epipole_angle"), ("minmax", "shadow-size", "shadow_size"),
+             ("minmax", "epipole-angle", "epipole_angle"),
+             ("minmax", "sample-spacing", "sample_spacing"), ("minmax", "shadow-size", "shadow_size"),
              ("raymarch", "steps", "steps"), ("raymarch", "shadow-size", "shadow_size"),
              ("raymarch", "path", "path")]
     for name, points, _ in scenes:
