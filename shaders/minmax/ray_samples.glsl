@@ -41,7 +41,8 @@ vec3 projectRay(vec3 v) {
 // nearest; a sample off screen takes the edge's. An edge among the four gives a length no
 // pixel's matches, so the pixels there walk.
 float surfaceDistanceBetween(vec2 p) {
-    vec2 q = clamp(p, vec2(0.5), frame.imageSize.xy - 0.5) - 0.5;
+    vec2 onScreen = clamp(p, vec2(0.5), frame.imageSize.xy - 0.5);
+    vec2 q = onScreen - 0.5;
     vec2 i = min(floor(q), max(frame.imageSize.xy - 2.0, 0.0));
     vec2 f = q - i;
     float a = surfaceDistanceAt(i + vec2(0.5, 0.5));
@@ -49,7 +50,7 @@ float surfaceDistanceBetween(vec2 p) {
     float c = surfaceDistanceAt(i + vec2(0.5, 1.5));
     float d = surfaceDistanceAt(i + vec2(1.5, 1.5));
     if (!(min(min(a, b), min(c, d)) > 0.0)) {
-        return surfaceDistanceAt(clamp(p, vec2(0.5), frame.imageSize.xy - 0.5));
+        return surfaceDistanceAt(onScreen);
     }
     return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
 }
@@ -64,12 +65,11 @@ vec4 raySample(vec2 centre) {
         return vec4(0.0);
     }
     float surface = surfaceDistanceBetween(p.xy);
-    vec4 walked = minmaxWalk(v, surface);
+    float xEnd;
+    vec4 walked = minmaxWalk(v, surface, xEnd);
     if (walked.a > 1.5) {
         return vec4(0.0);  // the walk hit its bound: the pixels around walk their own rays
     }
-    float cosBeta;
-    float xEnd = beginRay(v, surface, cosBeta);
     float d = rayLength(v, surface);
     return vec4(walked.rgb * sampleWeight(v), endLit(xEnd) ? d : -d);
 }

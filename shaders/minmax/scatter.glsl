@@ -133,10 +133,11 @@ float surfaceDistanceAt(vec2 pixel) {
 }
 
 // The walk of camera ray v, which meets a surface at `surfaceDistance` (0: none): (its
-// in-scattered radiance, its status: 1 traversed, 2 bound hit and finished by a march).
-vec4 minmaxWalk(vec3 v, float surfaceDistance) {
+// in-scattered radiance, its status: 1 traversed, 2 bound hit and finished by a march); the
+// ray's end x_end as a column coordinate in `xEnd`.
+vec4 minmaxWalk(vec3 v, float surfaceDistance, out float xEnd) {
     float cosBeta;
-    float xEnd = beginRay(v, surfaceDistance, cosBeta);
+    xEnd = beginRay(v, surfaceDistance, cosBeta);
     gEnd = min(floor(xEnd), mm.columns - 1.0);
 
     loadKernel();
@@ -241,7 +242,8 @@ vec4 minmaxScatter(vec2 pixel) {
     if (marchedPixel(v)) {
         return vec4(0.0);
     }
-    return minmaxWalk(v, surfaceDistanceAt(pixel));
+    float xEnd;
+    return minmaxWalk(v, surfaceDistanceAt(pixel), xEnd);
 }
 
 // Epipolar sampling's two passes (ray_samples.glsl): the walk at the samples (RAY_SAMPLES),

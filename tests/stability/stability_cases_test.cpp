@@ -661,14 +661,12 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
     }
     // A case without a reason keeps the method's default bound as its ceiling.
     const bool reasoned = std::string(c.why).size() > 0;
-    const double minmaxBound = reasoned ? boundFromMeasured(measured.minmax)
-                                        : std::min(boundFromMeasured(measured.minmax), kMinmax);
-    const double sampledBound = reasoned
-                                    ? boundFromMeasured(measured.minmaxSampled)
-                                    : std::min(boundFromMeasured(measured.minmaxSampled), kMinmax);
-    const double raymarchBound = reasoned
-                                     ? boundFromMeasured(measured.raymarch)
-                                     : std::min(boundFromMeasured(measured.raymarch), kRaymarch);
+    const auto boundFor = [reasoned](double error, double ceiling) {
+        return reasoned ? boundFromMeasured(error) : std::min(boundFromMeasured(error), ceiling);
+    };
+    const double minmaxBound = boundFor(measured.minmax, kMinmax);
+    const double sampledBound = boundFor(measured.minmaxSampled, kMinmax);
+    const double raymarchBound = boundFor(measured.raymarch, kRaymarch);
     ASSERT_TRUE(reasoned || (measured.minmax < kMinmax && measured.raymarch < kRaymarch))
         << "a case measured beyond the default bounds needs a reason";
     const scene::Scene scene = c.make(c.size);
