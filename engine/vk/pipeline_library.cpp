@@ -11,8 +11,9 @@ const Pipeline& PipelineLibrary::graphics(const GraphicsPipelineDesc& desc) {
     for (const VkFormat format : desc.colorFormats) {
         key += fmt::format("|{}", static_cast<int>(format));
     }
-    key += fmt::format("|depth {} {}|blend {}", static_cast<int>(desc.depthFormat),
-                       static_cast<int>(desc.depthCompare), static_cast<int>(desc.blend));
+    key += fmt::format("|depth {} {} {} {}|blend {}", static_cast<int>(desc.depthFormat),
+                       desc.depthTest, desc.depthWrite, static_cast<int>(desc.depthCompare),
+                       static_cast<int>(desc.blend));
     std::unique_ptr<Pipeline>& slot = pipelines_[key];
     if (!slot) {
         slot = std::make_unique<Pipeline>(context_, desc);

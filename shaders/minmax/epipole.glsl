@@ -1,6 +1,6 @@
 // Near the epipole the min-max tables do not hold (1 / sin beta, short spans): these pixels
 // are ray-marched (algorithm.md 9) into the scatter image the min-max pass wrote; every
-// other pixel is discarded, so its min-max value stays.
+// other pixel keeps its min-max value.
 #include "raymarch/raymarch.glsl"
 #include "minmax/minmax.glsl"
 
@@ -18,12 +18,13 @@ void main() {
     imageStore(scatterImage, texel, vec4(marchEpipolePixel(pixel), 0.0));
 }
 #else
+// The fragment form runs only where the "epipole mask" pass marked its depth (a depth test,
+// common/pixel_mask.glsl). It discarded the other pixels before, and on lavapipe a discarded
+// lane marches on to the loop's end: window_room's pass took 350 ms at 512x512, for 1% of
+// the pixels (and its GPU timestamps showed 11 ms; the frame's wall time showed the rest).
 layout(location = 0) out vec4 scatter;
 
 void main() {
-    if (!marchedPixel(cameraRay(gl_FragCoord.xy))) {
-        discard;
-    }
     scatter = vec4(marchEpipolePixel(gl_FragCoord.xy), 0.0);
 }
 #endif

@@ -7,8 +7,9 @@
 // left to the epipole pass, behind the camera, off screen by more than mm.sampleMargin pixels,
 // or whose walk hit its bound). With SAMPLED_SCATTER, "minmax scatter": a pixel takes the two
 // samples of its row around its beta, linear in beta, when their lengths interpolated are its
-// own within mm.sampleTolerance and their ends' light is its end's (fromSamples), and walks
-// its own ray otherwise.
+// own within mm.sampleTolerance and their ends' light is its end's (fromSamples); otherwise
+// it walks its own ray, in this pass in the compute form and in the next ("minmax edge
+// walks") in the fragment form.
 
 // What the samples interpolate is the radiance times this factor of the ray's beta: the
 // factor of the radiance that the ray's angle alone sets and that is steep near the epipole
@@ -147,12 +148,20 @@ void main() {
     }
 }
 #else
-// DX9 has no shared memory: a pixel the samples do not serve walks in place.
-vec4 sampledScatter(vec2 pixel) {
-    vec4 value;
-    return fromSamples(pixel, value) ? value : minmaxScatter(pixel);
-}
+// DX9 has no shared memory. A pixel the samples do not serve is marked in a depth image
+// instead (common/pixel_mask.glsl), and "minmax edge walks" walks it (scatter.glsl) under the
+// depth test. A walk in place cost every SIMD batch the walk's code, for on lavapipe a branch
+// no lane takes still runs, masked (colonnade at 1024x1024: with no pixel walking the pass
+// still took 67 ms, 21 without the walk's code).
+#include "common/pixel_mask.glsl"
 
-#define PIXEL_VALUE sampledScatter
+layout(location = 0) out vec4 scatter;
+
+void main() {
+    vec4 value;
+    bool served = fromSamples(gl_FragCoord.xy, value);
+    scatter = value;
+    gl_FragDepth = served ? kPixelSkipped : kPixelRuns;
+}
 #endif
 #endif

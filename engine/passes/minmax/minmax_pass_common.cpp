@@ -32,4 +32,16 @@ const vk::Pipeline& pipelineFor(const Env& env, const std::string& shader, fg::P
         {.fragmentShader = shader, .colorFormats = std::move(colorFormats)});
 }
 
+const vk::Pipeline& maskedPipelineFor(const Env& env, const std::string& shader, PixelMaskUse use,
+                                      std::vector<VkFormat> colorFormats) {
+    const bool mark = use == PixelMaskUse::Mark;
+    return env.resources.pipelines.graphics(
+        {.fragmentShader = shader,
+         .colorFormats = std::move(colorFormats),
+         .depthFormat = kPixelMaskFormat,
+         .depthTest = true,
+         .depthWrite = mark,
+         .depthCompare = mark ? VK_COMPARE_OP_ALWAYS : VK_COMPARE_OP_LESS});
+}
+
 }  // namespace vs::passes::minmax_pass

@@ -36,6 +36,19 @@ const vk::Pipeline& pipelineFor(const Env& env, const std::string& shader, fg::P
                                 std::vector<VkFormat> colorFormats = {
                                     VK_FORMAT_R32G32B32A32_SFLOAT});
 
+/// The depth image of a pixel mask (shaders/common/pixel_mask.glsl): a fragment pass marks
+/// the pixels that a later full-screen fragment pass runs on, and that pass's depth test
+/// passes only those, so that lavapipe skips the SIMD batches with none of them whole.
+inline constexpr VkFormat kPixelMaskFormat = VK_FORMAT_D32_SFLOAT;
+enum class PixelMaskUse {
+    Mark,  ///< the shader's depth is every pixel's mark (test ALWAYS, written)
+    Test,  ///< the triangle at depth 0 passes the pixels marked to run (LESS, not written)
+};
+/// The pipeline of a full-screen fragment pass over a pixel mask.
+const vk::Pipeline& maskedPipelineFor(const Env& env, const std::string& shader, PixelMaskUse use,
+                                      std::vector<VkFormat> colorFormats = {
+                                          VK_FORMAT_R32G32B32A32_SFLOAT});
+
 struct RectifyOutputs {
     fg::ImageHandle tree;  ///< "minmax-tree" with level 1 (S, two columns a texel) written
     fg::ImageHandle t;     ///< "rectified-T" (spot lights), else invalid

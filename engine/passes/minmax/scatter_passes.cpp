@@ -15,9 +15,9 @@ fg::ImageHandle scatterImage(fg::PassBuilder& b, const ScatterInputs& inputs, co
                                  : b.create(name, {.width = inputs.width, .height = inputs.height});
 }
 
-// Declares the writes and reads common to both scatter passes; returns the version written.
+// Declares the writes and reads common to the scatter passes; returns the version written.
 fg::ImageHandle declare(fg::PassBuilder& b, const ScatterInputs& inputs, fg::ImageHandle image,
-                        fg::PassForm form) {
+                        fg::PassForm form, fg::LoadOp load = fg::LoadOp::DontCare) {
     const fg::Access& sampled = sampledIn(form);
     b.read(inputs.surfaceDistance, sampled);
     if (inputs.tree.valid()) {
@@ -30,9 +30,30 @@ fg::ImageHandle declare(fg::PassBuilder& b, const ScatterInputs& inputs, fg::Ima
     if (inputs.raySamples.valid()) {
         b.read(inputs.raySamples, sampled);
     }
-    // Both forms write every pixel.
+    // Both forms write every pixel, but the edge walks, which keep the others (load).
     return form == fg::PassForm::Compute ? b.write(image, fg::access::kStorageWriteCompute)
-                                         : b.writeColor(image, 0);
+                                         : b.writeColor(image, 0, load);
+}
+
+// The descriptors of a scatter pass and its full-screen draw or dispatch.
+void drawScatter(fg::PassContext& ctx, const Env& env, const vk::Pipeline& pipeline,
+                 const ScatterInputs& inputs, fg::ImageHandle image) {
+    vk::ShaderWrites writes(pipeline);
+    writeUniforms(writes, env);
+    const VkSampler nearest = env.resources.nearest;
+    writes.sampled("surfaceDistanceMap", ctx.image(inputs.surfaceDistance).view, nearest);
+    if (inputs.tree.valid()) {
+        writes.sampled("tree", ctx.image(inputs.tree).view, nearest);
+    }
+    if (inputs.bTable.valid()) {
+        writes.sampled("bTable", ctx.image(inputs.bTable).view, nearest);
+        writes.sampled("pTable", ctx.image(inputs.prefix).view, nearest);
+    }
+    if (inputs.raySamples.valid()) {
+        writes.sampled("raySamples", ctx.image(inputs.raySamples).view, nearest);
+    }
+    writes.storageImage("scatterImage", ctx.image(image).view);  // compute form
+    writes.cover(ctx.commandBuffer(), inputs.width, inputs.height);
 }
 
 fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char* name,
@@ -43,26 +64,52 @@ fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char
         const fg::ImageHandle image = scatterImage(b, inputs, imageName);
         scatter = declare(b, inputs, image, form);
         return [env, shader, form, inputs, image](fg::PassContext& ctx) {
-            const vk::Pipeline& pipeline = pipelineFor(env, shader, form);
-            vk::ShaderWrites writes(pipeline);
-            writeUniforms(writes, env);
-            const VkSampler nearest = env.resources.nearest;
-            writes.sampled("surfaceDistanceMap", ctx.image(inputs.surfaceDistance).view, nearest);
-            if (inputs.tree.valid()) {
-                writes.sampled("tree", ctx.image(inputs.tree).view, nearest);
-            }
-            if (inputs.bTable.valid()) {
-                writes.sampled("bTable", ctx.image(inputs.bTable).view, nearest);
-                writes.sampled("pTable", ctx.image(inputs.prefix).view, nearest);
-            }
-            if (inputs.raySamples.valid()) {
-                writes.sampled("raySamples", ctx.image(inputs.raySamples).view, nearest);
-            }
-            writes.storageImage("scatterImage", ctx.image(image).view);  // compute form
-            writes.cover(ctx.commandBuffer(), inputs.width, inputs.height);
+            drawScatter(ctx, env, pipelineFor(env, shader, form), inputs, image);
         };
     });
     return scatter;
+}
+
+// The fragment form's pixels with epipolar sampling, two passes over a pixel mask
+// ("walk-mask"): "minmax scatter" writes the samples' value where they serve and marks the
+// pixels they do not (ray_samples.glsl); "minmax edge walks" walks those (the walk's own
+// shader) under the mask's depth test.
+fg::ImageHandle addSampledPixelsFragment(fg::FrameGraph& graph, const Env& env,
+                                         const std::string& variant,
+                                         const ScatterInputs& inputs) {
+    fg::ImageHandle scatter;
+    fg::ImageHandle mask;
+    graph.addPass("minmax scatter", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        const fg::ImageHandle image = scatterImage(b, inputs, "scatter");
+        scatter = declare(b, inputs, image, fg::PassForm::Fragment);
+        const fg::ImageHandle created = b.create(
+            "walk-mask",
+            {.width = inputs.width, .height = inputs.height, .format = kPixelMaskFormat});
+        mask = b.writeDepth(created, fg::LoadOp::DontCare);  // every pixel marked
+        return [env, variant, inputs, image](fg::PassContext& ctx) {
+            drawScatter(ctx, env,
+                        maskedPipelineFor(env,
+                                          shaderFor("scatter_sampled_" + variant,
+                                                    fg::PassForm::Fragment),
+                                          PixelMaskUse::Mark),
+                        inputs, image);
+        };
+    });
+    fg::ImageHandle walked;
+    graph.addPass("minmax edge walks", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        ScatterInputs walks = inputs;
+        walks.raySamples = {};
+        walked = declare(b, walks, scatter, fg::PassForm::Fragment, fg::LoadOp::Load);
+        (void)b.writeDepth(mask, fg::LoadOp::Load);  // tested, not written
+        return [env, variant, walks, scatter](fg::PassContext& ctx) {
+            drawScatter(
+                ctx, env,
+                maskedPipelineFor(env, shaderFor("scatter_" + variant, fg::PassForm::Fragment),
+                                  PixelMaskUse::Test),
+                walks, scatter);
+        };
+    });
+    return walked;
 }
 
 /// The shader variant's suffix for the tables' lane groups (lit_runs.glsl): grey tables of
@@ -96,6 +143,9 @@ fg::ImageHandle addScatter(fg::FrameGraph& graph, const Env& env, const ScatterI
     pixels.raySamples =
         addScatterPass(graph, env, "minmax ray samples", shaderFor("ray_samples_" + variant, form),
                        samples, form, "ray-samples");
+    if (form == fg::PassForm::Fragment) {
+        return addSampledPixelsFragment(graph, env, variant, pixels);
+    }
     return addScatterPass(graph, env, "minmax scatter",
                           shaderFor("scatter_sampled_" + variant, form), pixels, form);
 }
