@@ -56,6 +56,12 @@ struct ImageHandle {
 
 enum class LoadOp { DontCare, Clear, Load };
 
+/// How a run of the graph times its passes (runGraph). Gpu: timestamps around each pass in
+/// one submission. Wall: each pass submitted alone and the CPU's clock from its submission to
+/// the idle queue; on lavapipe the timestamps miss most of a fragment pass that a depth test
+/// or a discard thins out (docs/results.md, "Timing"), the wall clock does not.
+enum class PassClock { Gpu, Wall };
+
 /// What a fragment-form pass renders into; the graph begins and ends dynamic rendering.
 struct Attachment {
     ImageHandle image;  ///< the version written

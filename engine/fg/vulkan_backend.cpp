@@ -1,5 +1,7 @@
 #include "fg/vulkan_backend.hpp"
 
+#include <chrono>
+
 #include "core/error.hpp"
 #include "vk/context.hpp"
 
@@ -104,13 +106,31 @@ void VulkanBackend::endRendering() {
     vkCmdEndRendering(cmd_);
 }
 
-void VulkanBackend::endPass(const std::string& /*name*/) {
+void VulkanBackend::endPass(const std::string& name) {
     if (timer_ != nullptr) {
         timer_->end(cmd_);
     }
+    if (cut_ != nullptr) {
+        // The pass's barriers and commands alone; the time includes one submission's cost.
+        const auto start = std::chrono::steady_clock::now();
+        cmd_ = (*cut_)(cmd_);
+        wallTimes_->push_back(
+            {name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                             start)
+                       .count()});
+    }
 }
 
-std::vector<vk::PassTime> runGraph(vk::Context& context, FrameGraph& graph, TransientPool& pool) {
+std::vector<vk::PassTime> runGraph(vk::Context& context, FrameGraph& graph, TransientPool& pool,
+                                   PassClock clock) {
+    if (clock == PassClock::Wall) {
+        std::vector<vk::PassTime> times;
+        context.submitAndWaitInParts([&](VkCommandBuffer cmd, const vk::Context::CutFn& cut) {
+            VulkanBackend backend(cmd, pool, cut, times);
+            graph.execute(backend);
+        });
+        return times;
+    }
     vk::GpuTimer timer(context);
     context.submitAndWait([&](VkCommandBuffer cmd) {
         timer.reset(cmd);

@@ -8,12 +8,9 @@
 #include <vector>
 
 #include "fg/frame_graph.hpp"
+#include "vk/context.hpp"
 #include "vk/gpu_timer.hpp"
 #include "vk/image.hpp"
-
-namespace vs::vk {
-class Context;
-}  // namespace vs::vk
 
 namespace vs::fg {
 
@@ -32,6 +29,10 @@ class VulkanBackend final : public Backend {
 public:
     VulkanBackend(VkCommandBuffer cmd, TransientPool& pool, vk::GpuTimer* timer)
         : cmd_(cmd), pool_(pool), timer_(timer) {}
+    /// Times each pass by the wall clock (PassClock::Wall): `cut` submits it and waits.
+    VulkanBackend(VkCommandBuffer cmd, TransientPool& pool, const vk::Context::CutFn& cut,
+                  std::vector<vk::PassTime>& wallTimes)
+        : cmd_(cmd), pool_(pool), timer_(nullptr), cut_(&cut), wallTimes_(&wallTimes) {}
 
     PhysicalImage transient(uint32_t slot, const ImageDesc& desc, VkImageUsageFlags usage) override;
     VkCommandBuffer commandBuffer() override { return cmd_; }
@@ -47,10 +48,13 @@ private:
     VkCommandBuffer cmd_;
     TransientPool& pool_;
     vk::GpuTimer* timer_;
+    const vk::Context::CutFn* cut_ = nullptr;
+    std::vector<vk::PassTime>* wallTimes_ = nullptr;
 };
 
-/// Compiles nothing: executes an already compiled `graph` in one command buffer, waits for it
-/// and returns the per-pass GPU times.
-std::vector<vk::PassTime> runGraph(vk::Context& context, FrameGraph& graph, TransientPool& pool);
+/// Compiles nothing: executes an already compiled `graph`, waits for it and returns the
+/// per-pass times by `clock` (Gpu: one command buffer; Wall: one a pass).
+std::vector<vk::PassTime> runGraph(vk::Context& context, FrameGraph& graph, TransientPool& pool,
+                                   PassClock clock = PassClock::Gpu);
 
 }  // namespace vs::fg

@@ -34,6 +34,9 @@ struct RenderSettings {
     /// a min-max pass of passes::kMinmaxPassNames (rectify, tree, prefix, scatter, epipole,
     /// unshadowed).
     std::map<std::string, fg::PassForm> passForms;
+    /// How timed frames time their passes (fg::PassClock): GPU timestamps, or each pass
+    /// submitted alone on the wall clock ("--pass-clock wall"; the bench's choice on lavapipe).
+    fg::PassClock passClock = fg::PassClock::Gpu;
     Aov aov = Aov::Final;
     double referenceTolerance = 1e-4;  ///< relative tolerance of the CPU reference per ray
     /// The CPU reference's visibility and ray ends: the GPU's shadow map and surface

@@ -339,7 +339,8 @@ FrameResult Renderer::render(const RenderSettings& settings, uint32_t timedFrame
     std::vector<std::vector<vk::PassTime>> frames;
     const uint32_t runs = timedFrames == 0 ? 1 : timedFrames + 1;
     for (uint32_t run = 0; run < runs; ++run) {
-        std::vector<vk::PassTime> times = fg::runGraph(impl.context, graph, impl.pool);
+        std::vector<vk::PassTime> times =
+            fg::runGraph(impl.context, graph, impl.pool, settings.passClock);
         // The first run of a timed series pays for pipeline JIT compilation: skip it.
         if (timedFrames == 0 || run > 0) {
             frames.push_back(std::move(times));

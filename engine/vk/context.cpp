@@ -327,6 +327,11 @@ uint32_t Context::memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) 
 }
 
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+    submitAndWaitInParts([&](VkCommandBuffer cmd, const CutFn&) { record(cmd); });
+}
+
+void Context::submitAndWaitInParts(
+    const std::function<void(VkCommandBuffer, const CutFn&)>& record) {
     if (commandPool_ == VK_NULL_HANDLE) {
         // Made on first use: a host's device gets no pool unless a tool path needs one.
         VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -334,32 +339,49 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
         poolInfo.queueFamilyIndex = queueFamily_;
         VK_CHECK(vkCreateCommandPool(device_, &poolInfo, allocator_, &commandPool_));
     }
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = commandPool_;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
     struct FreeOnExit {
         VkDevice device;
         VkCommandPool pool;
-        VkCommandBuffer cmd;
-        ~FreeOnExit() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
-    } freeOnExit{device_, commandPool_, cmd};
-
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    record(cmd);
-    VK_CHECK(vkEndCommandBuffer(cmd));
-
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    VK_CHECK(vkQueueSubmit2(queue_, 1, &submit, VK_NULL_HANDLE));
-    VK_CHECK(vkQueueWaitIdle(queue_));
+        std::vector<VkCommandBuffer> buffers;
+        ~FreeOnExit() {
+            if (!buffers.empty()) {
+                vkFreeCommandBuffers(device, pool, static_cast<uint32_t>(buffers.size()),
+                                     buffers.data());
+            }
+        }
+    } owned{device_, commandPool_, {}};
+    const auto begin = [&]() {
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = commandPool_;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+        owned.buffers.push_back(cmd);
+        VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        VK_CHECK(vkBeginCommandBuffer(cmd, &info));
+        return cmd;
+    };
+    const auto submit = [&](VkCommandBuffer cmd) {
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmdInfo.commandBuffer = cmd;
+        VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        info.commandBufferInfoCount = 1;
+        info.pCommandBufferInfos = &cmdInfo;
+        VK_CHECK(vkQueueSubmit2(queue_, 1, &info, VK_NULL_HANDLE));
+        ++submissions_;
+        VK_CHECK(vkQueueWaitIdle(queue_));
+    };
+    VkCommandBuffer current = begin();
+    const CutFn cut = [&](VkCommandBuffer cmd) {
+        submit(cmd);
+        current = begin();
+        return current;
+    };
+    record(current, cut);
+    submit(current);
 }
 
 }  // namespace vs::vk

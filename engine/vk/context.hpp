@@ -92,6 +92,14 @@ public:
     /// Records commands with `record`, submits them and waits for the queue to finish. The
     /// tools' readbacks and one-off uploads use it; no per-frame path of the library does.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+    /// Submits `cmd` (what was recorded so far), waits for the queue, and returns a new command
+    /// buffer to go on recording in.
+    using CutFn = std::function<VkCommandBuffer(VkCommandBuffer cmd)>;
+    /// submitAndWait in parts: `record` may cut the recording where it likes (the per-pass
+    /// wall clock of fg::runGraph). The last part is submitted when `record` returns.
+    void submitAndWaitInParts(const std::function<void(VkCommandBuffer, const CutFn&)>& record);
+    /// The submissions submitAndWait and submitAndWaitInParts have made so far.
+    uint64_t submissions() const { return submissions_; }
 
     /// vkCmdPushDescriptorSetKHR (an extension entry point, loaded at device creation).
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
@@ -118,6 +126,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
+    uint64_t submissions_ = 0;
 };
 
 }  // namespace vs::vk

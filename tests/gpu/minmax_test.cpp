@@ -321,7 +321,8 @@ TEST_F(Minmax, EpipolarSamplingAddsLittleToThePerPixelWalksError) {
 }
 
 // The compute form walks the pixels the samples do not serve after sorting them to the
-// group's first invocations; the fragment form walks them in place: the same image.
+// group's first invocations; the fragment form marks them in a pixel mask and walks them in
+// the next pass, under its depth test: the same image.
 TEST_F(Minmax, EpipolarSamplingFormsAgree) {
     for (const char* name : {"window_room.gltf", "canopy.gltf"}) {
         SCOPED_TRACE(name);
@@ -333,6 +334,8 @@ TEST_F(Minmax, EpipolarSamplingFormsAgree) {
         s.path = fg::PassForm::Compute;
         const render::FrameResult compute = renderer.render(s);
         EXPECT_NE(fragment.graphText.find("\"minmax ray samples\" fragment"), std::string::npos)
+            << fragment.graphText;
+        EXPECT_NE(fragment.graphText.find("\"minmax edge walks\" fragment"), std::string::npos)
             << fragment.graphText;
         EXPECT_NE(compute.graphText.find("\"minmax ray samples\" compute"), std::string::npos)
             << compute.graphText;

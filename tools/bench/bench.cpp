@@ -82,10 +82,10 @@ double relativeError(const FloatImage& image, const FloatImage& reference) {
 
 bool isScatterPass(const std::string& name) {
     // Every min-max pass but the tables' upload (a copy): rectify, "minmax level k", "minmax
-    // merge", "prefix init", "prefix step k", "minmax scatter", "minmax unshadowed scatter",
-    // "epipole march".
+    // merge", "prefix init", "prefix step k", "minmax ray samples", "minmax scatter", "minmax
+    // edge walks", "minmax unshadowed scatter", "epipole mask", "epipole march".
     return name == "rectify" || name.starts_with("minmax ") || name.starts_with("prefix ") ||
-           name == "epipole march" || name == "raymarch";
+           name.starts_with("epipole ") || name == "raymarch";
 }
 
 SceneResult measureScene(vk::Context& context, const std::filesystem::path& file,
@@ -205,6 +205,7 @@ SceneResult measureScene(vk::Context& context, const std::filesystem::path& file
     timed.shadowSize = config.shadowSize;
     timed.aov = render::Aov::Final;
     timed.method = render::Method::Minmax;
+    timed.passClock = config.passClock;
     std::vector<std::vector<std::vector<vk::PassTime>>> rounds(config.forms.size());
     for (uint32_t round = 0; round < std::max(config.rounds, 1u); ++round) {
         for (size_t i = 0; i < config.forms.size(); ++i) {

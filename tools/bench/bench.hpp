@@ -47,6 +47,10 @@ struct BenchConfig {
     /// The forms min-max runs in, each on every pass (`--path`), measured side by side in one
     /// run: their errors and times, each form's ratio to the ray march (docs/results.md).
     std::vector<fg::PassForm> forms{fg::PassForm::Fragment, fg::PassForm::Compute};
+    /// How the timed frames time their passes: each pass submitted alone on the wall clock
+    /// by default, since lavapipe's timestamps miss most of a fragment pass that a depth test
+    /// thins out (an epipole march of 350 ms read 11 ms); `--pass-clock gpu` for timestamps.
+    fg::PassClock passClock = fg::PassClock::Wall;
 };
 
 /// One ray-march evaluation of the step search.

@@ -38,6 +38,7 @@ struct Options {
     uint32_t threads = vs::render::defaultCpuThreads();
     std::vector<std::string> only;
     std::vector<std::string> forms{"fragment", "compute"};
+    std::string passClock = "wall";
     std::string json;
     std::string device;
 };
@@ -86,6 +87,7 @@ int run(const Options& o, const std::string& command) {
         vs::fail("--threads {}: must be between 1 and {}", o.threads, vs::minmax::kMaxCpuThreads);
     }
     info.config.cpuThreads = o.threads;
+    info.config.passClock = o.passClock == "gpu" ? vs::fg::PassClock::Gpu : vs::fg::PassClock::Wall;
     info.config.forms.clear();
     for (const std::string& form : o.forms) {
         const vs::fg::PassForm parsed =
@@ -160,6 +162,12 @@ int parseAndRun(int argc, char** argv) {
                    "min-max form to measure, every pass in it (--path; repeatable, in this "
                    "order); each form's error, time and ratio to the ray march")
         ->check(CLI::IsMember({"fragment", "compute"}))
+        ->capture_default_str();
+    app.add_option("--pass-clock", o.passClock,
+                   "wall: each pass submitted alone, timed by the CPU clock until the queue "
+                   "is idle (lavapipe's timestamps miss most of a masked fragment pass); gpu: "
+                   "timestamps around each pass in one submission")
+        ->check(CLI::IsMember({"wall", "gpu"}))
         ->capture_default_str();
     app.add_option("--only", o.only, "run only this scene (repeatable), e.g. --only colonnade");
     app.add_option("--json", o.json,

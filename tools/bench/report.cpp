@@ -164,12 +164,16 @@ std::string markdownReport(const RunInfo& info, const std::vector<SceneResult>& 
     }
     out += fmt::format(
         "Error: relative L1 of the scatter AOV at {}x{} against the CPU reference on the same "
-        "{} shadow map. Time: GPU ms at {}x{}, {} shadow map, median of {} frames after a "
+        "{} shadow map. Time: {} at {}x{}, {} shadow map, median of {} frames after a "
         "warm-up frame. Incremental integration: the same error, and the wall ms and CPU ms "
         "(all threads) of the method itself on {} threads (no readback), medians of {} runs "
         "after a warm-up run.\n\n",
-        c.errorSize.width, c.errorSize.height, c.shadowSize, c.timingSize.width,
-        c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
+        c.errorSize.width, c.errorSize.height, c.shadowSize,
+        c.passClock == fg::PassClock::Wall
+            ? "ms per pass on the wall clock, each pass submitted alone and waited for (its "
+              "submission included)"
+            : "GPU ms per pass from timestamps",
+        c.timingSize.width, c.timingSize.height, c.shadowSize, c.frames, c.cpuThreads, c.frames);
     const std::string forms = formNames(c);
     out += fmt::format(
         "Min-max runs every pass in each form ({}) with its own renderer, timed in {} rounds "
