@@ -114,10 +114,9 @@ void VulkanBackend::endPass(const std::string& name) {
         // The pass's barriers and commands alone; the time includes one submission's cost.
         const auto start = std::chrono::steady_clock::now();
         cmd_ = (*cut_)(cmd_);
-        wallTimes_->push_back(
-            {name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                             start)
-                       .count()});
+        wallTimes_->push_back({name, std::chrono::duration<double, std::milli>(
+                                         std::chrono::steady_clock::now() - start)
+                                         .count()});
     }
 }
 

@@ -92,26 +92,38 @@ bool cellCleared(const MarchedPixelQuery& q, const Frame& f, const std::array<gl
     return true;
 }
 
+/// Grows `rect` to hold pixel (x, y).
+void include(PixelRect& rect, uint32_t x, uint32_t y) {
+    if (rect.empty()) {
+        rect = {x, y, x + 1, y + 1};
+        return;
+    }
+    rect = {std::min(rect.x0, x), std::min(rect.y0, y), std::max(rect.x1, x + 1),
+            std::max(rect.y1, y + 1)};
+}
+
 }  // namespace
 
-bool anyPixelMarchedByPixel(const MarchedPixelQuery& q) {
+PixelRect marchedPixelBoundsByPixel(const MarchedPixelQuery& q) {
     const Frame f = frameOf(q);
+    PixelRect rect;
     for (uint32_t y = 0; y < q.height; ++y) {
         for (uint32_t x = 0; x < q.width; ++x) {
             const glm::dvec3 v = reference::cameraRayDirection(f.camera, q.width, q.height, x, y);
             if (pixelMarched(q, f, v)) {
-                return true;
+                include(rect, x, y);
             }
         }
     }
-    return false;
+    return rect;
 }
 
-bool anyPixelMarched(const MarchedPixelQuery& q) {
+PixelRect marchedPixelBounds(const MarchedPixelQuery& q) {
     const Frame f = frameOf(q);
     const auto ray = [&](uint32_t x, uint32_t y) {
         return reference::cameraRayDirection(f.camera, q.width, q.height, x, y);
     };
+    PixelRect rect;
     for (uint32_t y0 = 0; y0 < q.height; y0 += kCell) {
         const uint32_t y1 = std::min(y0 + kCell, q.height) - 1;
         for (uint32_t x0 = 0; x0 < q.width; x0 += kCell) {
@@ -121,14 +133,16 @@ bool anyPixelMarched(const MarchedPixelQuery& q) {
             }
             for (uint32_t y = y0; y <= y1; ++y) {
                 for (uint32_t x = x0; x <= x1; ++x) {
-                    if (pixelMarched(q, f, ray(x, y))) {
-                        return true;
+                    // A pixel inside the rectangle already cannot grow it.
+                    const bool inside = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
+                    if (!inside && pixelMarched(q, f, ray(x, y))) {
+                        include(rect, x, y);
                     }
                 }
             }
         }
     }
-    return false;
+    return rect;
 }
 
 }  // namespace vs::minmax

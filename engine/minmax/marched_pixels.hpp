@@ -1,5 +1,6 @@
 #pragma once
-// Whether any pixel of a frame is left to the epipole march (and so whether that pass runs).
+// Which pixels of a frame are left to the epipole march, as the rectangle that holds them
+// (empty: the pass does not run; else it runs over the rectangle alone).
 // The shader decides per pixel in float with the exact thresholds (near the epipole or the
 // anti-epipole, a ray too short for the tables, the tail of a strongly attenuating medium);
 // the CPU answers with slightly wider ones, so that a pixel the shader leaves to the epipole
@@ -35,10 +36,21 @@ struct MarchedPixelQuery {
     bool operator==(const MarchedPixelQuery&) const = default;
 };
 
-/// The exact per-pixel answer, by visiting every pixel (the reference for the fast one).
-bool anyPixelMarchedByPixel(const MarchedPixelQuery& query);
+/// Pixels [x0, x1) x [y0, y1) (pixel (x, y) has its centre at x + 0.5, y + 0.5).
+struct PixelRect {
+    uint32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    uint32_t width() const { return empty() ? 0 : x1 - x0; }
+    uint32_t height() const { return empty() ? 0 : y1 - y0; }
+    bool operator==(const PixelRect&) const = default;
+};
 
-/// The same answer, visiting only the pixels of cells the bounds cannot clear.
-bool anyPixelMarched(const MarchedPixelQuery& query);
+/// The smallest rectangle that holds every pixel the query marches (empty: none), by visiting
+/// every pixel (the reference for the fast one).
+PixelRect marchedPixelBoundsByPixel(const MarchedPixelQuery& query);
+
+/// The same rectangle, visiting only the pixels of cells the bounds cannot clear. The epipole
+/// pass runs over it alone (a scissor, or a dispatch of its size).
+PixelRect marchedPixelBounds(const MarchedPixelQuery& query);
 
 }  // namespace vs::minmax

@@ -4,13 +4,15 @@
 #include "raymarch/raymarch.glsl"
 #include "minmax/minmax.glsl"
 
+// Both forms run over the marched pixels' rectangle alone (minmax::marchedPixelBounds): the
+// fragment form by a scissor, the compute form by a dispatch of its size from mm.marchOrigin.
 // The compute form (COMPUTE_FORM) stores the marched pixels only, from 8x8 groups.
 #if defined(COMPUTE_FORM)
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D scatterImage;
 
 void main() {
-    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy) + ivec2(mm.marchOrigin);
     vec2 pixel = vec2(texel) + 0.5;
     if (any(greaterThanEqual(vec2(texel), frame.imageSize.xy)) || !marchedPixel(cameraRay(pixel))) {
         return;

@@ -38,4 +38,6 @@
             VS_FLOAT(padColumns) /* epipolar sampling (minmax::RaySampleGrid; 0 columns: off), */ \
         VS_FLOAT(sampleColumns) VS_FLOAT(sampleBetaStart) VS_FLOAT(sampleBetaStep)                \
             VS_FLOAT(sampleTolerance) /* its margin in pixels */                                 \
-        VS_FLOAT(sampleMargin) VS_FLOAT(padSample0) VS_FLOAT(padSample1) VS_FLOAT(padSample2)
+        VS_FLOAT(sampleMargin) VS_FLOAT(padSample0) /* the epipole pass's first pixel (the       \
+                                                       marched pixels' rectangle)           */ \
+            VS_VEC2(marchOrigin)

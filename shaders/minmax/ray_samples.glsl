@@ -149,10 +149,10 @@ void main() {
 }
 #else
 // DX9 has no shared memory. A pixel the samples do not serve is marked in a depth image
-// instead (common/pixel_mask.glsl), and "minmax edge walks" walks it (scatter.glsl) under the
-// depth test. A walk in place cost every SIMD batch the walk's code, for on lavapipe a branch
-// no lane takes still runs, masked (colonnade at 1024x1024: with no pixel walking the pass
-// still took 67 ms, 21 without the walk's code).
+// instead (common/pixel_mask.glsl), and "minmax edge walks" walks it under the depth test. A
+// walk in place cost every SIMD batch the walk's code, for on lavapipe a branch no lane takes
+// still runs, masked (colonnade at 1024x1024: with no pixel walking the pass still took 67
+// ms, 21 without the walk's code).
 #include "common/pixel_mask.glsl"
 
 layout(location = 0) out vec4 scatter;

@@ -92,8 +92,14 @@ vec3 marchRay(vec2 pixelCentre) {
 }
 
 // A pixel near the epipole, which the min-max passes leave to a march (algorithm.md 9): a
-// directional light has no 1/r^2 peak to resolve.
+// directional light has no 1/r^2 peak to resolve. A cube map is a point light's: its variant
+// runs the one march, since on lavapipe a SIMD batch runs the code of both sides of a branch
+// (the compute form's epipole pass at 1024x1024 with 64 steps: 63 ms with both, 30 with one).
 vec3 marchEpipolePixel(vec2 pixelCentre) {
+#if defined(SHADOW_CUBE)
+    return marchRayNearLight(pixelCentre);
+#else
     return frame.lightPosition.w == kLightDirectional ? marchRay(pixelCentre)
                                                       : marchRayNearLight(pixelCentre);
+#endif
 }

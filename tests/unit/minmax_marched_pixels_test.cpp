@@ -1,12 +1,14 @@
-// Whether a frame needs the epipole pass (minmax/marched_pixels.hpp): the cell bounds only
-// skip pixels, so the fast answer must be the per-pixel one on every query. Random cameras,
-// lights and thresholds, on an image whose sides are not multiples of the cell size, cover
-// both answers and the near misses where one pixel inside a cell decides.
+// Which pixels a frame leaves to the epipole pass (minmax/marched_pixels.hpp), as their
+// rectangle: the cell bounds only skip pixels, so the fast rectangle must be the per-pixel one
+// on every query. Random cameras, lights and thresholds, on an image whose sides are not
+// multiples of the cell size, cover both answers and the near misses where one pixel inside a
+// cell decides.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "minmax/marched_pixels.hpp"
 
@@ -41,13 +43,26 @@ MarchedPixelQuery randomQuery(std::mt19937& rng) {
     return q;
 }
 
-TEST(MinmaxMarchedPixels, TheCellBoundsGiveThePerPixelAnswerOnEveryQuery) {
+std::string text(const vs::minmax::PixelRect& r) {
+    return "[" + std::to_string(r.x0) + ", " + std::to_string(r.x1) + ") x [" +
+           std::to_string(r.y0) + ", " + std::to_string(r.y1) + ")";
+}
+
+// Expects the cells' rectangle to be the per-pixel one; returns whether any pixel is marched.
+bool fastRectIsThePerPixelOne(const MarchedPixelQuery& q, int query) {
+    const vs::minmax::PixelRect exact = vs::minmax::marchedPixelBoundsByPixel(q);
+    const vs::minmax::PixelRect fast = vs::minmax::marchedPixelBounds(q);
+    EXPECT_TRUE(fast == exact) << "query " << query << ": " << text(fast) << " against "
+                               << text(exact);
+    return !exact.empty();
+}
+
+TEST(MinmaxMarchedPixels, TheCellBoundsGiveThePerPixelRectangleOnEveryQuery) {
     std::mt19937 rng(20261220);
     int marched = 0, clear = 0;
     for (int i = 0; i < 3000; ++i) {
         const MarchedPixelQuery q = randomQuery(rng);
-        const bool exact = vs::minmax::anyPixelMarchedByPixel(q);
-        ASSERT_EQ(vs::minmax::anyPixelMarched(q), exact) << "query " << i;
+        const bool exact = fastRectIsThePerPixelOne(q, i);
         (exact ? marched : clear) += 1;
     }
     // Both answers are common, so neither side is tested by accident.
@@ -73,8 +88,7 @@ TEST(MinmaxMarchedPixels, AnEpipoleBetweenTheCornersOfACellIsFound) {
         const glm::dvec3 right = glm::cross(q.forward, q.up);
         q.l = glm::normalize(q.forward + 0.15 * u(rng) * right + 0.15 * u(rng) * q.up);
         q.angle = 0.004 + 0.006 * (u(rng) + 1.0);
-        const bool exact = vs::minmax::anyPixelMarchedByPixel(q);
-        ASSERT_EQ(vs::minmax::anyPixelMarched(q), exact) << "query " << i;
+        const bool exact = fastRectIsThePerPixelOne(q, i);
         (exact ? marched : clear) += 1;
     }
     EXPECT_GT(marched, 200);

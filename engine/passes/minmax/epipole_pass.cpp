@@ -1,7 +1,8 @@
 // "epipole march": the pixels near the epipole, ray-marched into the scatter image the walk
-// wrote (shaders/minmax/epipole.glsl). The compute form stores only the marched ones; the
-// fragment form runs under the depth test of a pixel mask that "epipole mask" marks first
-// (epipole_mask.frag).
+// wrote (shaders/minmax/epipole.glsl), over the rectangle that holds them
+// (MinmaxCpuFrame::epipoleRect). The compute form stores only the marched ones; the fragment
+// form runs under the depth test of a pixel mask that "epipole mask" marks first
+// (epipole_mask.frag), both within a scissor of the rectangle.
 #include <fmt/format.h>
 
 #include "passes/minmax/minmax_pass_list.hpp"
@@ -9,6 +10,13 @@
 namespace vs::passes::minmax_pass {
 
 namespace {
+
+/// Restricts a fragment pass to the marched pixels' rectangle.
+void scissorToMarched(VkCommandBuffer cmd, const Env& env) {
+    const minmax::PixelRect r = env.minmax.frame().epipoleRect();
+    const VkRect2D scissor{{int32_t(r.x0), int32_t(r.y0)}, {r.width(), r.height()}};
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
 
 /// "epipole mask": the fragment form's pixel mask of the marched pixels.
 fg::ImageHandle addEpipoleMask(fg::FrameGraph& graph, const Env& env, uint32_t width,
@@ -23,6 +31,7 @@ fg::ImageHandle addEpipoleMask(fg::FrameGraph& graph, const Env& env, uint32_t w
                 maskedPipelineFor(env, "minmax/epipole_mask.frag", PixelMaskUse::Mark, {}));
             writeUniforms(writes, env);
             writes.bindAndPush(ctx.commandBuffer());
+            scissorToMarched(ctx.commandBuffer(), env);
             vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
         };
     });
@@ -37,8 +46,8 @@ fg::ImageHandle addEpipoleMarch(fg::FrameGraph& graph, const Env& env,
     const uint32_t width = env.minmax.frame().setup.width;
     const uint32_t height = env.minmax.frame().setup.height;
     const bool fragment = form == fg::PassForm::Fragment;
-    const fg::ImageHandle mask = fragment ? addEpipoleMask(graph, env, width, height)
-                                          : fg::ImageHandle{};
+    const fg::ImageHandle mask =
+        fragment ? addEpipoleMask(graph, env, width, height) : fg::ImageHandle{};
     fg::ImageHandle out;
     graph.addPass("epipole march", form, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
         const fg::Access& sampled = sampledIn(form);
@@ -54,11 +63,11 @@ fg::ImageHandle addEpipoleMarch(fg::FrameGraph& graph, const Env& env,
         }
         const std::string shader = shaderFor(
             fmt::format("epipole_{}", shaderSuffix(shadowVariantFor(env.resources))), form);
-        return [env, shader, form, fragment, surfaceDistance, shadowMap, scatter, width,
-                height](fg::PassContext& ctx) {
-            const vk::Pipeline& pipeline =
-                fragment ? maskedPipelineFor(env, shader, PixelMaskUse::Test)
-                         : pipelineFor(env, shader, form);
+        return [env, shader, form, fragment, surfaceDistance, shadowMap,
+                scatter](fg::PassContext& ctx) {
+            const vk::Pipeline& pipeline = fragment
+                                               ? maskedPipelineFor(env, shader, PixelMaskUse::Test)
+                                               : pipelineFor(env, shader, form);
             vk::ShaderWrites writes(pipeline);
             writeUniforms(writes, env);
             if (shadowMap.valid()) {
@@ -70,7 +79,11 @@ fg::ImageHandle addEpipoleMarch(fg::FrameGraph& graph, const Env& env,
             writes.sampled("surfaceDistanceMap", ctx.image(surfaceDistance).view,
                            env.resources.nearest);
             writes.storageImage("scatterImage", ctx.image(scatter).view);  // compute form
-            writes.cover(ctx.commandBuffer(), width, height);
+            if (fragment) {
+                scissorToMarched(ctx.commandBuffer(), env);
+            }
+            const minmax::PixelRect rect = env.minmax.frame().epipoleRect();
+            writes.cover(ctx.commandBuffer(), rect.width(), rect.height());
         };
     });
     return out;

@@ -104,6 +104,8 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
     u.sampleBetaStep = float(frame.samples.betaStep);
     u.sampleTolerance = float(settings.sampleDepthTolerance);
     u.sampleMargin = float(frame.samples.margin);
+    const minmax::PixelRect march = frame.epipoleRect();
+    u.marchOrigin = glm::vec2(float(march.x0), float(march.y0));
     return u;
 }
 
@@ -191,10 +193,11 @@ void MinmaxState::prepare(const scene::Scene& scene, uint32_t width, uint32_t he
     const minmax::MarchedPixelQuery query =
         marchedPixelQuery(scene, setup, frame.tables(), settings, width, height);
     if (!(marchedFor_ && *marchedFor_ == query)) {
-        marched_ = minmax::anyPixelMarched(query);
+        marched_ = minmax::marchedPixelBounds(query);
         marchedFor_ = query;
     }
-    frame.epipolePass = marched_;
+    frame.epipolePass = !marched_.empty();
+    frame.marchedPixels = marched_;
     frame.uniforms = makeUniforms(frame, settings);
     std::memcpy(uniformBuffer_.mapped(), &frame.uniforms, sizeof(frame.uniforms));
     frame_ = std::move(frame);

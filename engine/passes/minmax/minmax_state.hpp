@@ -34,9 +34,11 @@ struct MinmaxCpuFrame {
     minmax::EpipolarSetup setup;
     std::shared_ptr<const TableSet> tableSet;  ///< point and spot lights
     MinmaxUniforms uniforms{};
-    bool textured = false;          ///< spot light: per-row prefix sums of Gamma_i T
-    uint32_t prefixStride = 1;      ///< columns a texel of the per-row sums (kFalloffStride)
-    bool epipolePass = false;       ///< some pixel is ray-marched instead of traversed
+    bool textured = false;      ///< spot light: per-row prefix sums of Gamma_i T
+    uint32_t prefixStride = 1;  ///< columns a texel of the per-row sums (kFalloffStride)
+    bool epipolePass = false;   ///< some pixel is ray-marched instead of traversed
+    /// The rectangle of those pixels (minmax::marchedPixelBounds).
+    minmax::PixelRect marchedPixels;
     TreeAtlas atlas;                ///< where S and each tree level sit
     bool tablesComputed = false;    ///< the tables were made for this frame, not cached
     minmax::RaySampleGrid samples;  ///< epipolar sampling's grid (0 columns: a walk per pixel)
@@ -45,6 +47,11 @@ struct MinmaxCpuFrame {
         return tableSet ? &tableSet->tables : nullptr;
     }
     const GpuTables* gpuTables() const { return tableSet ? &tableSet->gpu : nullptr; }
+    /// The pixels the epipole pass runs over: the marched pixels' rectangle, or the whole
+    /// image where none is marched (a graph that keeps the pass, --no-effect-culling).
+    minmax::PixelRect epipoleRect() const {
+        return epipolePass ? marchedPixels : minmax::PixelRect{0, 0, setup.width, setup.height};
+    }
 };
 
 class MinmaxState {
@@ -87,10 +94,10 @@ private:
     /// never mistaken for an old one at the same address.
     mutable std::shared_ptr<const TableSet> uploaded_;
     std::unique_ptr<vk::Image> bTable_, pTable_, gammaColumn_;
-    /// Whether the epipole pass runs, for the query it was answered for: kept while the
-    /// camera, the light and the thresholds stand still.
+    /// The pixels the epipole pass marches, for the query they were found for: kept while
+    /// the camera, the light and the thresholds stand still.
     std::optional<minmax::MarchedPixelQuery> marchedFor_;
-    bool marched_ = false;
+    minmax::PixelRect marched_;
 };
 
 }  // namespace vs::passes

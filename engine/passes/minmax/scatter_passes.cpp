@@ -75,40 +75,41 @@ fg::ImageHandle addScatterPass(fg::FrameGraph& graph, const Env& env, const char
 // pixels they do not (ray_samples.glsl); "minmax edge walks" walks those (the walk's own
 // shader) under the mask's depth test.
 fg::ImageHandle addSampledPixelsFragment(fg::FrameGraph& graph, const Env& env,
-                                         const std::string& variant,
-                                         const ScatterInputs& inputs) {
+                                         const std::string& variant, const ScatterInputs& inputs) {
     fg::ImageHandle scatter;
     fg::ImageHandle mask;
-    graph.addPass("minmax scatter", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        const fg::ImageHandle image = scatterImage(b, inputs, "scatter");
-        scatter = declare(b, inputs, image, fg::PassForm::Fragment);
-        const fg::ImageHandle created = b.create(
-            "walk-mask",
-            {.width = inputs.width, .height = inputs.height, .format = kPixelMaskFormat});
-        mask = b.writeDepth(created, fg::LoadOp::DontCare);  // every pixel marked
-        return [env, variant, inputs, image](fg::PassContext& ctx) {
-            drawScatter(ctx, env,
-                        maskedPipelineFor(env,
-                                          shaderFor("scatter_sampled_" + variant,
-                                                    fg::PassForm::Fragment),
-                                          PixelMaskUse::Mark),
-                        inputs, image);
-        };
-    });
+    graph.addPass(
+        "minmax scatter", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            const fg::ImageHandle image = scatterImage(b, inputs, "scatter");
+            scatter = declare(b, inputs, image, fg::PassForm::Fragment);
+            const fg::ImageHandle created = b.create(
+                "walk-mask",
+                {.width = inputs.width, .height = inputs.height, .format = kPixelMaskFormat});
+            mask = b.writeDepth(created, fg::LoadOp::DontCare);  // every pixel marked
+            return [env, variant, inputs, image](fg::PassContext& ctx) {
+                drawScatter(
+                    ctx, env,
+                    maskedPipelineFor(
+                        env, shaderFor("scatter_sampled_" + variant, fg::PassForm::Fragment),
+                        PixelMaskUse::Mark),
+                    inputs, image);
+            };
+        });
     fg::ImageHandle walked;
-    graph.addPass("minmax edge walks", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
-        ScatterInputs walks = inputs;
-        walks.raySamples = {};
-        walked = declare(b, walks, scatter, fg::PassForm::Fragment, fg::LoadOp::Load);
-        (void)b.writeDepth(mask, fg::LoadOp::Load);  // tested, not written
-        return [env, variant, walks, scatter](fg::PassContext& ctx) {
-            drawScatter(
-                ctx, env,
-                maskedPipelineFor(env, shaderFor("scatter_" + variant, fg::PassForm::Fragment),
-                                  PixelMaskUse::Test),
-                walks, scatter);
-        };
-    });
+    graph.addPass(
+        "minmax edge walks", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+            ScatterInputs walks = inputs;
+            walks.raySamples = {};
+            walked = declare(b, walks, scatter, fg::PassForm::Fragment, fg::LoadOp::Load);
+            (void)b.writeDepth(mask, fg::LoadOp::Load);  // tested, not written
+            return [env, variant, walks, scatter](fg::PassContext& ctx) {
+                drawScatter(
+                    ctx, env,
+                    maskedPipelineFor(env, shaderFor("scatter_" + variant, fg::PassForm::Fragment),
+                                      PixelMaskUse::Test),
+                    walks, scatter);
+            };
+        });
     return walked;
 }
 
