@@ -5,11 +5,11 @@
 // last one of an odd column count copying S_2n into both halves (tree_atlas.hpp); T to texel
 // (column, row) of a texture of the atlas's size. Both forms run the same functions: the
 // compute form (COMPUTE_FORM, 8x8 groups over the level-1 texels x slices) computes a texel
-// of level 1 and the T of its two columns per invocation; the fragment form writes colour
-// attachments, and a fragment writes only its own texel of each: without T it covers level 1
-// (a texel of level 1 a fragment), with T it covers columns x slices, every fragment writing
-// the T of its column and the first ceil(columns / 2) the level-1 texel of their x (the others
-// write zero into the atlas past level 1, where the tree passes write the levels above).
+// of level 1 and the T of its two columns per invocation; the fragment form writes a colour
+// attachment, a texel of level 1 a fragment, and T in a pass of its own (RECTIFY_T_ONLY,
+// "rectify T", a texel of T a fragment over columns x slices). With both in one pass, every
+// fragment of columns x slices ran the level-1 texel's two shadow-map reads too, masked where
+// it wrote none (colonnade's rectify at 1024 slices: 14 ms).
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "minmax/minmax.glsl"
@@ -20,11 +20,10 @@ layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D levelOneImage;
 #if defined(RECTIFY_T)
 layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D lightFactorImage;
 #endif
+#elif defined(RECTIFY_T_ONLY)
+layout(location = 0) out vec4 lightFactor;
 #else
 layout(location = 0) out vec4 levelOne;
-#if defined(RECTIFY_T)
-layout(location = 1) out vec4 lightFactor;
-#endif
 #endif
 
 float biased(float stored) {
@@ -125,16 +124,13 @@ void main() {
     }
 #endif
 }
+#elif defined(RECTIFY_T_ONLY)
+void main() {
+    lightFactor = rectifiedLightFactor(floor(gl_FragCoord.xy));
+}
 #else
 void main() {
     vec2 at = floor(gl_FragCoord.xy);
-#if defined(RECTIFY_T)
-    lightFactor = rectifiedLightFactor(at);
-    if (2.0 * at.x >= mm.columns) {
-        levelOne = vec4(0.0);  // past level 1: T only
-        return;
-    }
-#endif
     levelOne = levelOneTexel(at.x, at.y);
 }
 #endif

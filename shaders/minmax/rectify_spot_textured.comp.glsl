@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Compute form of rectify_spot_textured.frag: spot light with a projector texture, S and T (falloff * texture).
+// Spot light with a projector texture, S and T (falloff * texture), in one pass (the fragment
+// form: rectify_spot.frag and rectify_light_factor_textured.frag).
 #define COMPUTE_FORM 1
 #define RECTIFY_T 1
 #define LIGHT_TEXTURE 1

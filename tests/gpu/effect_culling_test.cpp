@@ -192,10 +192,11 @@ TEST_F(EffectCulling, LightsWithoutTextureOrConeNeedNoTSums) {
         if (scene.light.type == scene::LightType::Directional) {
             EXPECT_FALSE(hasPass(frame, "upload svd tables")) << list(frame);
         }
-        // Apart from the epipole march (its own rule) and the tables' upload (the first frame
-        // of the renderer's slot only), the same passes.
+        // Apart from the epipole march and its mask (their own rule) and the tables' upload
+        // (the first frame of the renderer's slot only), the same passes.
         const auto sameRule = [](std::vector<std::string> passes) {
             std::erase(passes, std::string("epipole march"));
+            std::erase(passes, std::string("epipole mask"));
             std::erase(passes, std::string("upload svd tables"));
             return passes;
         };

@@ -1088,7 +1088,7 @@ TEST_F(HostApi, AMediumThatOnlyAbsorbsRunsNoScatteringPass) {
         const HostFrame host = renderThroughHost(context(), s, {"d32"}, settings);
         for (const std::string& pass : host.passes) {
             EXPECT_TRUE(pass.find("raymarch") == std::string::npos &&
-                        pass.find("minmax") == std::string::npos && pass != "rectify" &&
+                        pass.find("minmax") == std::string::npos && !pass.starts_with("rectify") &&
                         pass.find("prefix") == std::string::npos && pass != "upload svd tables")
                 << pass;
         }

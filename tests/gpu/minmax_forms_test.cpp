@@ -109,7 +109,7 @@ render::RenderSettings settingsFor(const Case& c, const MinmaxForms& forms) {
 
 /// The logical pass a graph pass belongs to, or none (shadow map, camera, upload, read-backs).
 std::optional<MinmaxPass> logicalPass(const std::string& name) {
-    if (name == "rectify") {
+    if (name == "rectify" || name == "rectify T") {
         return MinmaxPass::Rectify;
     }
     if (name == "minmax tree" || name == "minmax merge" || name.starts_with("minmax level")) {

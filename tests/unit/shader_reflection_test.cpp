@@ -92,7 +92,7 @@ TEST(ShaderReflection, BothFormsOfAPassDeclareTheSameResources) {
         EXPECT_EQ(frame->type, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
         EXPECT_EQ(frame->typeName, "Frame");
     }
-    EXPECT_GE(pairs, 18u) << "rectify (6), scatter (6), epipole (4) and the ray march (4)";
+    EXPECT_GE(pairs, 17u) << "rectify (5), scatter (6), epipole (4) and the ray march (4)";
 }
 
 TEST(ShaderReflection, AMalformedModuleIsRefusedByName) {

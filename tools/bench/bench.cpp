@@ -81,11 +81,12 @@ double relativeError(const FloatImage& image, const FloatImage& reference) {
 }
 
 bool isScatterPass(const std::string& name) {
-    // Every min-max pass but the tables' upload (a copy): rectify, "minmax level k", "minmax
-    // merge", "prefix init", "prefix step k", "minmax ray samples", "minmax scatter", "minmax
-    // edge walks", "minmax unshadowed scatter", "epipole mask", "epipole march".
-    return name == "rectify" || name.starts_with("minmax ") || name.starts_with("prefix ") ||
-           name.starts_with("epipole ") || name == "raymarch";
+    // Every min-max pass but the tables' upload (a copy): "rectify", "rectify T", "minmax level
+    // k", "minmax merge", "prefix init", "prefix step k", "minmax ray samples", "minmax
+    // scatter", "minmax edge walks", "minmax unshadowed scatter", "epipole mask", "epipole
+    // march".
+    return name.starts_with("rectify") || name.starts_with("minmax ") ||
+           name.starts_with("prefix ") || name.starts_with("epipole ") || name == "raymarch";
 }
 
 SceneResult measureScene(vk::Context& context, const std::filesystem::path& file,

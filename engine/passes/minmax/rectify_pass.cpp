@@ -1,5 +1,5 @@
 // "rectify": S[alpha, column] as level 1 of the tree atlas (two columns a texel), and T for
-// spot lights (shaders/minmax/rectify.glsl, both forms).
+// spot lights (shaders/minmax/rectify.glsl, both forms; the fragment form's T in "rectify T").
 #include "core/error.hpp"
 #include "passes/minmax/minmax_pass_list.hpp"
 
@@ -7,7 +7,7 @@ namespace vs::passes::minmax_pass {
 
 namespace {
 
-const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
+const char* rectifyShader(const scene::Scene& scene, bool shadowed, bool compute) {
     switch (scene.light.type) {
         case scene::LightType::Point:
             return shadowed ? "rectify_point" : "rectify_unshadowed";
@@ -23,9 +23,38 @@ const char* rectifyShader(const scene::Scene& scene, bool shadowed) {
                 }
                 return "rectify_spot_unshadowed";
             }
-            return scene.light.texture ? "rectify_spot_textured" : "rectify_spot";
+            // The fragment form's S needs no texture: "rectify T" reads it.
+            return scene.light.texture && compute ? "rectify_spot_textured" : "rectify_spot";
     }
     return "";
+}
+
+/// "rectify T", the fragment form's T of a spot light in a pass of its own (rectify.glsl).
+fg::ImageHandle addRectifyLightFactor(fg::FrameGraph& graph, const Env& env) {
+    const MinmaxCpuFrame& state = env.minmax.frame();
+    fg::ImageHandle out;
+    graph.addPass("rectify T", fg::PassForm::Fragment, [&](fg::PassBuilder& b) -> fg::ExecuteFn {
+        const fg::ImageHandle t = b.create(
+            "rectified-T", {.width = state.atlas.atlasWidth, .height = state.atlas.atlasHeight});
+        out = b.writeColor(t, 0);
+        const std::string shader =
+            shaderFor(env.resources.scene.light.texture ? "rectify_light_factor_textured"
+                                                        : "rectify_light_factor",
+                      fg::PassForm::Fragment);
+        const VkRect2D scissor{{0, 0}, {state.setup.columns, state.setup.slices}};
+        return [env, shader, scissor](fg::PassContext& ctx) {
+            vk::ShaderWrites writes(pipelineFor(env, shader, fg::PassForm::Fragment));
+            writeUniforms(writes, env);
+            if (env.resources.scene.light.texture) {
+                writes.sampled("lightTexture", env.resources.lightTexture, env.resources.linear);
+            }
+            VkCommandBuffer cmd = ctx.commandBuffer();
+            writes.bindAndPush(cmd);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);  // a texel a column and a slice
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+        };
+    });
+    return out;
 }
 
 }  // namespace
@@ -41,7 +70,8 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
             "minmax-tree",
             {.width = atlas.atlasWidth, .height = atlas.atlasHeight, .format = kTreeFormat});
         fg::ImageHandle t;
-        if (state.textured) {
+        // The fragment form rectifies T in a pass of its own ("rectify T").
+        if (state.textured && compute) {
             t = b.create("rectified-T", {.width = atlas.atlasWidth, .height = atlas.atlasHeight});
         }
         if (compute) {
@@ -51,19 +81,15 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
             }
         } else {
             out.tree = b.writeColor(tree, 0);
-            if (t.valid()) {
-                out.t = b.writeColor(t, 1);
-            }
         }
         if (shadowMap.valid()) {
             b.read(shadowMap, sampledIn(form));
         }
         const std::string shader =
-            shaderFor(rectifyShader(env.resources.scene, env.resources.shadowed), form);
-        const uint32_t columns = state.setup.columns;
+            shaderFor(rectifyShader(env.resources.scene, env.resources.shadowed, compute), form);
         const uint32_t levelOne = atlas.width[1];
         const uint32_t slices = state.setup.slices;
-        return [env, shader, form, compute, shadowMap, tree, t, columns, levelOne,
+        return [env, shader, form, compute, shadowMap, tree, t, levelOne,
                 slices](fg::PassContext& ctx) {
             std::vector<VkFormat> formats{kTreeFormat};
             if (t.valid()) {
@@ -89,12 +115,14 @@ RectifyOutputs addRectify(fg::FrameGraph& graph, const Env& env, fg::ImageHandle
                 return;
             }
             writes.bindAndPush(cmd);
-            // Level 1's rectangle; with T every column's (the fragment writes T of its own).
-            const VkRect2D scissor{{0, 0}, {t.valid() ? columns : levelOne, slices}};
+            const VkRect2D scissor{{0, 0}, {levelOne, slices}};  // level 1's rectangle
             vkCmdSetScissor(cmd, 0, 1, &scissor);
             vkCmdDraw(cmd, 3, 1, 0, 0);
         };
     });
+    if (state.textured && !compute) {
+        out.t = addRectifyLightFactor(graph, env);
+    }
     return out;
 }
 
