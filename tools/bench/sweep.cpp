@@ -118,6 +118,9 @@ void measurePoint(render::Renderer& renderer, References& references, const Swee
     s.width = config.timingSize.width;
     s.height = config.timingSize.height;
     s.aov = render::Aov::Final;
+    // Each pass alone on the wall clock, as the bench's (BenchConfig::passClock): lavapipe's
+    // timestamps miss most of a masked fragment pass.
+    s.passClock = fg::PassClock::Wall;
     const render::FrameResult timed = renderer.render(s, config.frames);
     row.gpu = summarise(timed.passes);
     row.frameMs = row.gpu.frameMs;
