@@ -11,9 +11,8 @@ namespace vs::passes::minmax_pass {
 
 namespace {
 
-/// Restricts a fragment pass to the marched pixels' rectangle.
-void scissorToMarched(VkCommandBuffer cmd, const Env& env) {
-    const minmax::PixelRect r = env.minmax.frame().epipoleRect();
+/// Restricts a fragment pass to `r`.
+void scissorTo(VkCommandBuffer cmd, const minmax::PixelRect& r) {
     const VkRect2D scissor{{int32_t(r.x0), int32_t(r.y0)}, {r.width(), r.height()}};
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
@@ -31,7 +30,7 @@ fg::ImageHandle addEpipoleMask(fg::FrameGraph& graph, const Env& env, uint32_t w
                 maskedPipelineFor(env, "minmax/epipole_mask.frag", PixelMaskUse::Mark, {}));
             writeUniforms(writes, env);
             writes.bindAndPush(ctx.commandBuffer());
-            scissorToMarched(ctx.commandBuffer(), env);
+            scissorTo(ctx.commandBuffer(), env.minmax.frame().epipoleRect());
             vkCmdDraw(ctx.commandBuffer(), 3, 1, 0, 0);
         };
     });
@@ -79,10 +78,10 @@ fg::ImageHandle addEpipoleMarch(fg::FrameGraph& graph, const Env& env,
             writes.sampled("surfaceDistanceMap", ctx.image(surfaceDistance).view,
                            env.resources.nearest);
             writes.storageImage("scatterImage", ctx.image(scatter).view);  // compute form
-            if (fragment) {
-                scissorToMarched(ctx.commandBuffer(), env);
-            }
             const minmax::PixelRect rect = env.minmax.frame().epipoleRect();
+            if (fragment) {
+                scissorTo(ctx.commandBuffer(), rect);
+            }
             writes.cover(ctx.commandBuffer(), rect.width(), rect.height());
         };
     });

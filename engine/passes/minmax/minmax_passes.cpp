@@ -86,7 +86,7 @@ fg::ImageHandle addMinmaxPasses(fg::FrameGraph& graph, const PassResources& reso
     }
     const fg::ImageHandle walkedScatter =
         mp::addScatter(graph, env, scatter, forms[MinmaxPass::Scatter]);
-    if (!state.epipolePass && !inputs.alwaysEpipolePass) {
+    if (!state.epipolePass() && !inputs.alwaysEpipolePass) {
         return walkedScatter;
     }
     return mp::addEpipoleMarch(graph, env, inputs.surfaceDistance, inputs.shadowMap, walkedScatter,

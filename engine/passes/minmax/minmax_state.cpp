@@ -69,11 +69,11 @@ MinmaxUniforms makeUniforms(const MinmaxCpuFrame& frame, const minmax::MinmaxSet
         u.betaTableSize = float(tables->betaTableSize);
     }
     u.epipoleAngle = float(settings.epipoleAngle);
-    u.shortRay = frame.epipolePass ? float(settings.minRaySpan * setup.columnMax) : -1.0f;
+    u.shortRay = frame.epipolePass() ? float(settings.minRaySpan * setup.columnMax) : -1.0f;
     u.maxIterations = float(settings.maxIterations);
     u.fallbackSteps = float(settings.fallbackSteps);
     const TreeAtlas& atlas = frame.atlas;
-    if (frame.epipolePass && tables != nullptr) {  // else tailGamma = 0: no tail criterion
+    if (frame.epipolePass() && tables != nullptr) {  // else tailGamma = 0: no tail criterion
         u.tailGamma = float(minmax::tailThreshold(*tables, settings));
         u.tailSigmaT = float(tables->sigmaTMax);
         u.tailChange = float(minmax::kTailAttenuationChange);
@@ -196,7 +196,6 @@ void MinmaxState::prepare(const scene::Scene& scene, uint32_t width, uint32_t he
         marched_ = minmax::marchedPixelBounds(query);
         marchedFor_ = query;
     }
-    frame.epipolePass = !marched_.empty();
     frame.marchedPixels = marched_;
     frame.uniforms = makeUniforms(frame, settings);
     std::memcpy(uniformBuffer_.mapped(), &frame.uniforms, sizeof(frame.uniforms));

@@ -36,8 +36,8 @@ struct MinmaxCpuFrame {
     MinmaxUniforms uniforms{};
     bool textured = false;      ///< spot light: per-row prefix sums of Gamma_i T
     uint32_t prefixStride = 1;  ///< columns a texel of the per-row sums (kFalloffStride)
-    bool epipolePass = false;   ///< some pixel is ray-marched instead of traversed
-    /// The rectangle of those pixels (minmax::marchedPixelBounds).
+    /// The pixels ray-marched instead of traversed, as their rectangle
+    /// (minmax::marchedPixelBounds); empty: none.
     minmax::PixelRect marchedPixels;
     TreeAtlas atlas;                ///< where S and each tree level sit
     bool tablesComputed = false;    ///< the tables were made for this frame, not cached
@@ -47,10 +47,12 @@ struct MinmaxCpuFrame {
         return tableSet ? &tableSet->tables : nullptr;
     }
     const GpuTables* gpuTables() const { return tableSet ? &tableSet->gpu : nullptr; }
+    /// Some pixel is ray-marched instead of traversed: the epipole pass runs.
+    bool epipolePass() const { return !marchedPixels.empty(); }
     /// The pixels the epipole pass runs over: the marched pixels' rectangle, or the whole
     /// image where none is marched (a graph that keeps the pass, --no-effect-culling).
     minmax::PixelRect epipoleRect() const {
-        return epipolePass ? marchedPixels : minmax::PixelRect{0, 0, setup.width, setup.height};
+        return epipolePass() ? marchedPixels : minmax::PixelRect{0, 0, setup.width, setup.height};
     }
 };
 
