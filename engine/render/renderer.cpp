@@ -260,19 +260,16 @@ struct Renderer::Impl {
             displayTarget = graph.importImage("display (read back)", outputs.display->physical(),
                                               fg::access::kNone, readable);
         }
-        passes::CompositeTargets targets;
-        if (settings.aov == Aov::Final) {
-            targets.finalRadiance = aovTarget;
-        } else if (settings.aov == Aov::Transmittance) {
-            targets.transmittance = aovTarget;
-        }
         if (settings.aov != Aov::Scatter || !scene.medium) {
-            const passes::CompositeOutputs composite =
-                passes::addCompositePass(graph, resources, w, h, camera.surfaceRadiance,
-                                         camera.surfaceDistance, scatter, targets);
+            const bool transmittance = settings.aov == Aov::Transmittance;
+            const fg::ImageHandle composite = passes::addCompositePass(
+                graph, resources, w, h, camera.surfaceRadiance, camera.surfaceDistance, scatter,
+                transmittance ? passes::CompositeOutput::Transmittance
+                              : passes::CompositeOutput::FinalRadiance,
+                aovTarget);
             if (displayTarget.valid()) {
-                (void)passes::addTonemapPass(graph, resources, w, h, composite.finalRadiance,
-                                             settings.exposure, displayTarget);
+                (void)passes::addTonemapPass(graph, resources, w, h, composite, settings.exposure,
+                                             displayTarget);
             }
         }
     }

@@ -176,6 +176,16 @@ TEST_F(Render, GraphHoldsOnlyThePassesTheSceneNeeds) {
     EXPECT_NE(point.find("\"shadow-map +x\""), std::string::npos) << point;
     EXPECT_NE(point.find("\"raymarch\""), std::string::npos);
     EXPECT_NE(point.find("\"composite\""), std::string::npos);
+    EXPECT_EQ(point.find("\"transmittance\""), std::string::npos)
+        << "the final AOV's composite writes no transmittance image: " << point;
+
+    // The transmittance is exp(-sigma_t d): its composite reads no scattering.
+    const std::string transmittance =
+        passes(occluderScene(scene::LightType::Point), render::Aov::Transmittance);
+    EXPECT_NE(transmittance.find("\"composite\""), std::string::npos) << transmittance;
+    EXPECT_NE(transmittance.find("\"raymarch\" fragment: no pass reads"), std::string::npos)
+        << "the raymarch pass should be culled: " << transmittance;
+    EXPECT_EQ(transmittance.find("\"final\""), std::string::npos) << transmittance;
 
     const std::string empty = passes(emptyScene(), render::Aov::Scatter);
     EXPECT_EQ(empty.find("shadow-map"), std::string::npos) << empty;
