@@ -731,8 +731,11 @@ TEST_P(Stability, FiniteAccurateAndBounded) {
                 renderer.render(settings(run.method, aov, run.path, run.sampled));
             EXPECT_EQ(countNonFinite(frame.image), 0u)
                 << run.label << " " << render::toString(aov) << ": NaN or Inf";
+            // The transmittance is exp(-sigma_t d): its frame runs no scattering pass.
             if (run.method == render::Method::Raymarch) {
-                EXPECT_TRUE(ranInForm(frame, "raymarch", run.path)) << run.label;
+                EXPECT_EQ(bool(ranInForm(frame, "raymarch", run.path)),
+                          aov != render::Aov::Transmittance)
+                    << run.label << " " << render::toString(aov);
             }
             if (aov == render::Aov::Transmittance) {
                 const auto [lo, hi] =

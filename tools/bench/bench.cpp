@@ -82,7 +82,7 @@ double relativeError(const FloatImage& image, const FloatImage& reference) {
 
 bool isScatterPass(const std::string& name) {
     // Every min-max pass but the tables' upload (a copy): "rectify", "rectify T", "minmax level
-    // k", "minmax merge", "prefix init", "prefix step k", "minmax ray samples", "minmax
+    // k", "minmax merge", the "prefix ..." passes, "minmax ray samples", "minmax
     // scatter", "minmax edge walks", "minmax unshadowed scatter", "epipole mask", "epipole
     // march".
     return name.starts_with("rectify") || name.starts_with("minmax ") ||

@@ -5,8 +5,9 @@
 //   minmax level k     one level of the per-row min-max tree, k = 1 .. levels-1 (fragment)
 //   minmax merge       the odd levels into the texture of the even ones: one tree texture
 //   minmax tree        compute form of the two above: every level in one dispatch
-//   prefix init/step   per-row prefix sums of Gamma_i T (spot lights only), log-step passes
-//   prefix sums        compute form of the two above: a workgroup scan a row
+//   prefix init, prefix block sums, prefix block step s, prefix within blocks
+//                      per-row prefix sums of Gamma_i T (spot lights only), in blocks
+//   prefix sums        compute form of the four above: a workgroup scan a row
 //   minmax scatter     per pixel: stackless traversal, lit runs from the tables
 //   epipole march      ray marching of the pixels near the epipole (only when some exist)
 //   minmax unshadowed scatter  instead of all the above but a spot light's rectify and
@@ -49,9 +50,15 @@ struct MinmaxInputs {
     MinmaxIntermediates* intermediates = nullptr;
 };
 
-/// Radix of the prefix-sum passes: each pass reads this many texels and multiplies the reach
-/// by it (2 is Hillis-Steele). 1024 columns take 4 passes at 8 instead of 10 at 2.
+/// Radix of the prefix-sum log steps: each pass reads this many texels and multiplies the
+/// reach by it (2 is Hillis-Steele). They scan the table of block totals (kPrefixBlock).
 inline constexpr uint32_t kPrefixRadix = 8;
+
+/// The fragment form sums a row's terms in blocks of this many texels: the blocks' totals
+/// (a table kPrefixBlock times narrower) are scanned by log steps, and each texel adds the
+/// terms of its own block. A texel reads (j mod B) + 2 texels, and two passes write the whole
+/// table, where radix-8 log steps over the whole table read 8 a pass in four passes.
+inline constexpr uint32_t kPrefixBlock = 8;
 
 /// A spot light without a projector texture keeps its per-row sums every 4th column edge:
 /// T is then its falloff alone, smooth over tens of columns, so P interpolates linearly

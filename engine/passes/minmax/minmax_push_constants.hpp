@@ -21,4 +21,8 @@ struct PrefixStepParams {
     VS_STD140_FIELDS(VS_PREFIX_STEP_PARAMS)
 };
 
+struct PrefixBlockParams {
+    VS_STD140_FIELDS(VS_PREFIX_BLOCK_PARAMS)
+};
+
 }  // namespace vs::passes
