@@ -12,15 +12,21 @@ layout(set = 0, binding = 9) uniform sampler2D pTable;  // (columns+1) x lane gr
 #endif
 
 // The lane-group loops, unrolled: all 12 groups (3 channels of 4), one with ONE_LANE_GROUP
-// (grey sigma_t and light, up to 4 terms: every shipped scene but the projector) or two with
-// TWO_LANE_GROUPS (grey, 5 to 8 terms). The smaller variants keep the code that reads the
-// waiting edges small, which lavapipe runs faster.
+// (grey sigma_t and light, up to 4 terms: every shipped scene but the projector), two with
+// TWO_LANE_GROUPS (grey, 5 to 8 terms) or one a channel with THREE_CHANNELS_ONE_GROUP (RGB,
+// up to 4 terms: the projector). The smaller variants keep the code that reads the waiting
+// edges small, which lavapipe runs faster: it runs the body of a lane group whose uniform
+// test fails too, masked. The projector's walks at 512x512 took half the time with the RGB
+// variant (ray samples 83 -> 41 ms, edge walks 52 -> 28) as with the 12 groups.
 #if defined(ONE_LANE_GROUP)
 const int kChannelLoop = 1;
 const int kGroupLoop = 1;
 #elif defined(TWO_LANE_GROUPS)
 const int kChannelLoop = 1;
 const int kGroupLoop = 2;
+#elif defined(THREE_CHANNELS_ONE_GROUP)
+const int kChannelLoop = 3;
+const int kGroupLoop = 1;
 #else
 const int kChannelLoop = 3;
 const int kGroupLoop = kMaxGroups;

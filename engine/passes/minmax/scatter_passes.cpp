@@ -114,11 +114,17 @@ fg::ImageHandle addSampledPixelsFragment(fg::FrameGraph& graph, const Env& env,
 }
 
 /// The shader variant's suffix for the tables' lane groups (lit_runs.glsl): grey tables of
-/// one or two groups (up to 4 or 8 terms) get the variants whose unrolled lane loops are that
-/// short; the rest, the loops over all 12.
+/// one or two groups (up to 4 or 8 terms) and RGB tables of one group a channel get the
+/// variants whose unrolled lane loops are that short; the rest, the loops over all 12.
 std::string laneGroupSuffix(const MinmaxCpuFrame& state) {
     const GpuTables* g = state.gpuTables();
-    if (g == nullptr || g->sumChannels != 1) {
+    if (g == nullptr) {
+        return "";
+    }
+    if (g->sumChannels == 3) {
+        return g->groups == 1 ? "_rgb_one_group" : "";
+    }
+    if (g->sumChannels != 1) {
         return "";
     }
     return g->groups == 1 ? "_one_group" : g->groups == 2 ? "_two_groups" : "";

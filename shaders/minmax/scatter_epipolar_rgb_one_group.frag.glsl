@@ -1,0 +1,6 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Variant: point and spot lights whose tables are one lane group in each of three channels
+// (gpu_tables.hpp: RGB sigma_t or T, at most 4 terms; the projector).
+#define THREE_CHANNELS_ONE_GROUP 1
+#include "minmax/scatter.glsl"

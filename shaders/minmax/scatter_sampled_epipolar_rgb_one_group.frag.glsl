@@ -1,0 +1,8 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Epipolar sampling: the pixels, from the samples or their own walk (ray_samples.glsl).
+#define SAMPLED_SCATTER 1
+// Variant: point and spot lights whose tables are one lane group in each of three channels
+// (gpu_tables.hpp: RGB sigma_t or T, at most 4 terms; the projector).
+#define THREE_CHANNELS_ONE_GROUP 1
+#include "minmax/scatter.glsl"
