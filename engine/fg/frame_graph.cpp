@@ -15,6 +15,32 @@
 
 namespace vs::fg {
 
+std::string_view toString(PassClock clock) {
+    for (const auto& [name, value] : kPassClocks) {
+        if (value == clock) {
+            return name;
+        }
+    }
+    return "unknown";
+}
+
+std::optional<PassClock> passClockNamed(std::string_view name) {
+    for (const auto& [known, value] : kPassClocks) {
+        if (known == name) {
+            return value;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string> passClockNames() {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : kPassClocks) {
+        names.emplace_back(name);
+    }
+    return names;
+}
+
 using detail::Declarations;
 using detail::PassNode;
 using detail::Plan;

@@ -14,12 +14,15 @@
 // Execute: hands the plan to a Backend (Vulkan in engine/vk, a recording one in tests).
 // Nothing in this header needs a Vulkan device.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan_core.h>
@@ -61,6 +64,17 @@ enum class LoadOp { DontCare, Clear, Load };
 /// the idle queue; on lavapipe the timestamps miss most of a fragment pass that a depth test
 /// or a discard thins out (docs/results.md, "Timing"), the wall clock does not.
 enum class PassClock { Gpu, Wall };
+
+/// The clocks by name, as command lines take them and timing reports print them.
+inline constexpr std::array<std::pair<std::string_view, PassClock>, 2> kPassClocks{
+    {{"gpu", PassClock::Gpu}, {"wall", PassClock::Wall}}};
+
+/// The name of `clock` in kPassClocks.
+std::string_view toString(PassClock clock);
+/// The clock named `name` in kPassClocks; nullopt for another name.
+std::optional<PassClock> passClockNamed(std::string_view name);
+/// The names of kPassClocks, for a command line's choices.
+std::vector<std::string> passClockNames();
 
 /// What a fragment-form pass renders into; the graph begins and ends dynamic rendering.
 struct Attachment {

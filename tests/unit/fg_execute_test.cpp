@@ -161,3 +161,21 @@ TEST(FrameGraphExecute, RenderingIntoACubeFaceLevelPassesTheSubresource) {
 
 }  // namespace
 }  // namespace vs::fg
+
+namespace vs::fg {
+namespace {
+
+// The clocks' names are defined once (kPassClocks): both command lines and the --timings JSON
+// read and print them through these.
+TEST(PassClockNames, EachClockRoundTripsThroughItsName) {
+    EXPECT_EQ(passClockNames(), (std::vector<std::string>{"gpu", "wall"}));
+    for (const PassClock clock : {PassClock::Gpu, PassClock::Wall}) {
+        EXPECT_EQ(passClockNamed(toString(clock)), clock) << toString(clock);
+    }
+    EXPECT_EQ(toString(PassClock::Wall), "wall");
+    EXPECT_FALSE(passClockNamed("Wall").has_value()) << "names are exact";
+    EXPECT_FALSE(passClockNamed("").has_value());
+}
+
+}  // namespace
+}  // namespace vs::fg

@@ -38,7 +38,7 @@ struct Options {
     uint32_t threads = vs::render::defaultCpuThreads();
     std::vector<std::string> only;
     std::vector<std::string> forms{"fragment", "compute"};
-    std::string passClock = "wall";
+    std::string passClock{vs::fg::toString(vs::fg::PassClock::Wall)};
     std::string json;
     std::string device;
 };
@@ -87,7 +87,7 @@ int run(const Options& o, const std::string& command) {
         vs::fail("--threads {}: must be between 1 and {}", o.threads, vs::minmax::kMaxCpuThreads);
     }
     info.config.cpuThreads = o.threads;
-    info.config.passClock = o.passClock == "gpu" ? vs::fg::PassClock::Gpu : vs::fg::PassClock::Wall;
+    info.config.passClock = *vs::fg::passClockNamed(o.passClock);  // checked by the option
     info.config.forms.clear();
     for (const std::string& form : o.forms) {
         const vs::fg::PassForm parsed =
@@ -167,7 +167,7 @@ int parseAndRun(int argc, char** argv) {
                    "wall: each pass submitted alone, timed by the CPU clock until the queue "
                    "is idle (lavapipe's timestamps miss most of a masked fragment pass); gpu: "
                    "timestamps around each pass in one submission")
-        ->check(CLI::IsMember({"wall", "gpu"}))
+        ->check(CLI::IsMember(vs::fg::passClockNames()))
         ->capture_default_str();
     app.add_option("--only", o.only, "run only this scene (repeatable), e.g. --only colonnade");
     app.add_option("--json", o.json,

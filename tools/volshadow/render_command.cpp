@@ -25,7 +25,7 @@ struct RenderOptions {
     std::string framesOut;
     std::string timings;
     uint32_t repeat = 1;
-    std::string passClock = "gpu";
+    std::string passClock{fg::toString(fg::PassClock::Gpu)};
     float exposure = 1.0f;
 };
 
@@ -42,7 +42,7 @@ std::string timingsJson(const render::FrameResult& result, const render::RenderS
                         {"cpu_setup_ms", result.setupMs},
                         {"frames", repeat},
                         {"statistic", repeat > 1 ? "median" : "single"},
-                        {"clock", s.passClock == fg::PassClock::Wall ? "wall" : "gpu"},
+                        {"clock", std::string(fg::toString(s.passClock))},
                         {"method", render::toString(s.method)},
                         {"width", s.width},
                         {"height", s.height}};
@@ -111,7 +111,7 @@ int run(RenderOptions& o) {
     // A PNG of the final image is tone-mapped on the GPU, by the tonemap pass.
     settings.display = imageFormatFor(o.output) == ImageFormat::Png;
     settings.exposure = o.exposure;
-    settings.passClock = o.passClock == "wall" ? fg::PassClock::Wall : fg::PassClock::Gpu;
+    settings.passClock = *fg::passClockNamed(o.passClock);  // checked by the option
     const scene::Scene scene = loadSceneWithOverrides(o.common, settings);
     vk::Context context(o.common.context);
     render::Renderer renderer(context, scene);
@@ -201,7 +201,7 @@ RunFn addRenderCommand(CLI::App& app) {
                      "with --timings: gpu (timestamps around each pass in one submission) or "
                      "wall (each pass submitted alone, the CPU clock until the queue is idle; "
                      "lavapipe's timestamps miss most of a masked fragment pass)")
-        ->check(CLI::IsMember({"gpu", "wall"}))
+        ->check(CLI::IsMember(vs::fg::passClockNames()))
         ->capture_default_str();
     return [options] { return run(*options); };
 }
