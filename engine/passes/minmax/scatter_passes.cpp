@@ -121,13 +121,11 @@ std::string laneGroupSuffix(const MinmaxCpuFrame& state) {
     if (g == nullptr) {
         return "";
     }
-    if (g->sumChannels == 3) {
-        return g->groups == 1 ? "_rgb_one_group" : "";
+    const bool grey = g->sumChannels == 1;
+    if (g->groups == 1) {
+        return grey ? "_one_group" : g->sumChannels == 3 ? "_rgb_one_group" : "";
     }
-    if (g->sumChannels != 1) {
-        return "";
-    }
-    return g->groups == 1 ? "_one_group" : g->groups == 2 ? "_two_groups" : "";
+    return grey && g->groups == 2 ? "_two_groups" : "";
 }
 
 }  // namespace
